@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.16)
+project(MPS VERSION 0.1 LANGUAGES C CXX)   # C is required by ParaView's CMake config (FindMPI / FindHDF5)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(BUILD_SHARED_LIBS "Build shared libraries (the ParaView plugin needs them)" ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CTest)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(MPS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared folder (reference data)")
+
+add_subdirectory(core)
+add_subdirectory(vtk_filters)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

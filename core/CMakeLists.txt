@@ -1,0 +1,32 @@
+# The solver library: no VTK. Eigen, SuiteSparse (CHOLMOD), OpenMP and a header-only JSON reader.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+
+add_library(mps_core
+  case_reader.cpp
+  catalogue.cpp
+  collision_model.cpp
+  free_surface.cpp
+  json_fields.cpp
+  kernel_koshizuka.cpp
+  lambda_model.cpp
+  linear_solver_cholmod.cpp
+  linear_solver_iterative.cpp
+  neighbour_search.cpp
+  particles.cpp
+  poisson_pressure.cpp
+  poisson_source.cpp
+  pressure_gradient.cpp
+  presets.cpp
+  probes.cpp
+  reference_values.cpp
+  scene_builder.cpp
+  simulation.cpp
+  viscous_laplacian.cpp)
+target_include_directories(mps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+                               PRIVATE ${CHOLMOD_LIBRARY})
+target_compile_options(mps_core PRIVATE -Wall -Wextra)

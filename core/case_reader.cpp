@@ -1,0 +1,219 @@
+#include "case_reader.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "catalogue.hpp"
+#include "errors.hpp"
+#include "json_fields.hpp"
+#include "presets.hpp"
+
+namespace mps {
+
+namespace {
+
+constexpr double kHuge = std::numeric_limits<double>::max();
+
+nlohmann::json load_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the case file (missing or unreadable)");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not valid JSON at byte " + std::to_string(e.byte) + " (" +
+                     std::string(e.what()).substr(0, 120) + ")");
+  }
+}
+
+std::vector<std::string> split_path(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::stringstream in(dotted);
+  std::string part;
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos && s.size() < 9;
+}
+
+// --set dotted.key=value: the value is JSON when it parses as JSON, else a string.
+void apply_override(nlohmann::json& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set " + assignment + ": expected dotted.key=value");
+  }
+  const std::string dotted = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;
+  nlohmann::json* node = &root;
+  const auto parts = split_path(dotted);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string& part = parts[k];
+    if (part.empty()) throw InputError("--set " + dotted + ": empty component in the dotted path");
+    const bool last = k + 1 == parts.size();
+    if (node->is_array()) {
+      if (!is_index(part) || std::stoul(part) >= node->size()) {
+        throw InputError("--set " + dotted + ": '" + part + "' is not an index of a list of " +
+                         std::to_string(node->size()));
+      }
+      node = &(*node)[std::stoul(part)];
+    } else if (node->is_object()) {
+      if (!last && !node->contains(part)) (*node)[part] = nlohmann::json::object();
+      node = &(*node)[part];
+    } else {
+      throw InputError("--set " + dotted + ": '" + part + "' is inside a value that is not an object");
+    }
+  }
+  *node = value;
+}
+
+void read_geometry(JsonFields geometry, CaseSpec& spec) {
+  const int d = spec.dimension;
+  const int max_layers = 8;
+  for (auto& t : geometry.objects("tanks")) {
+    TankSpec tank;
+    tank.min = t.required_vector("min", d);
+    tank.max = t.required_vector("max", d);
+    tank.wall_layers = t.integer("wall_layers", 2, 1, max_layers);
+    tank.dummy_layers = t.integer("dummy_layers", 2, 0, max_layers);
+    tank.open_top = t.boolean("open_top", true);
+    for (int a = 0; a < d; ++a) {
+      if (!(tank.max[a] > tank.min[a])) t.fail("max", "must exceed min in every component");
+    }
+    t.finish();
+    spec.tanks.push_back(tank);
+  }
+  for (auto& s : geometry.objects("solid_boxes")) {
+    SolidBoxSpec box;
+    box.min = s.required_vector("min", d);
+    box.max = s.required_vector("max", d);
+    box.wall_layers = s.integer("wall_layers", 2, 1, max_layers);
+    box.dummy_layers = s.integer("dummy_layers", 2, 0, max_layers);
+    for (int a = 0; a < d; ++a) {
+      if (!(box.max[a] > box.min[a])) s.fail("max", "must exceed min in every component");
+    }
+    s.finish();
+    spec.solid_boxes.push_back(box);
+  }
+  for (auto& f : geometry.objects("fluid_boxes")) {
+    FluidBoxSpec box;
+    box.min = f.required_vector("min", d);
+    box.max = f.required_vector("max", d);
+    box.velocity = f.vector("velocity", d, Vec3::Zero());
+    for (int a = 0; a < d; ++a) {
+      if (!(box.max[a] > box.min[a])) f.fail("max", "must exceed min in every component");
+    }
+    f.finish();
+    spec.fluid_boxes.push_back(box);
+  }
+  if (geometry.has("domain")) {
+    auto domain = geometry.object("domain");
+    spec.has_domain = true;
+    spec.domain_min = domain.required_vector("min", d);
+    spec.domain_max = domain.required_vector("max", d);
+    domain.finish();
+  }
+  if (spec.fluid_boxes.empty()) geometry.fail("fluid_boxes", "missing (a case needs at least one fluid box)");
+  geometry.finish();
+}
+
+void read_solver(JsonFields solver, SolverSpec& s) {
+  s.kernel = solver.name("kernel", s.kernel, catalogue_names("kernel"));
+  s.gradient = solver.name("gradient", s.gradient, catalogue_names("gradient"));
+  s.laplacian = solver.name("laplacian", s.laplacian, catalogue_names("laplacian"));
+  s.pressure = solver.name("pressure", s.pressure, catalogue_names("pressure"));
+  s.lambda = solver.name("lambda", s.lambda, catalogue_names("lambda"));
+  s.free_surface = solver.name("free_surface", s.free_surface, catalogue_names("free_surface"));
+  s.turbulence = solver.name("turbulence", s.turbulence, catalogue_names("turbulence"));
+  s.collision = solver.name("collision", s.collision, catalogue_names("collision"));
+  s.collision_distance = solver.number("collision_distance", s.collision_distance, 0.0, 1.0, true);
+  s.restitution = solver.number("restitution", s.restitution, 0.0, 1.0);
+  s.beta = solver.number("beta", s.beta, 0.0, 1.0, true);
+  s.relaxation = solver.number("relaxation", s.relaxation, 0.0, 1.0, true);
+  s.compressibility = solver.number("compressibility", s.compressibility, 0.0, 1e-3);
+  auto radii = solver.object("radii");
+  s.radii.number_density = radii.number("number_density", s.radii.number_density, 1.0, 8.0, true);
+  s.radii.gradient = radii.number("gradient", s.radii.gradient, 1.0, 8.0, true);
+  s.radii.laplacian = radii.number("laplacian", s.radii.laplacian, 1.0, 8.0, true);
+  radii.finish();
+  auto ls = solver.object("linear_solver");
+  s.linear_solver.name = ls.name("name", s.linear_solver.name, catalogue_names("linear_solver"));
+  s.linear_solver.preconditioner =
+      ls.name("preconditioner", s.linear_solver.preconditioner, {"jacobi", "incomplete_cholesky"});
+  s.linear_solver.tolerance = ls.number("tolerance", s.linear_solver.tolerance, 0.0, 0.1, true);
+  s.linear_solver.max_iterations = ls.integer("max_iterations", s.linear_solver.max_iterations, 1, 1000000);
+  s.linear_solver.warm_start = ls.boolean("warm_start", s.linear_solver.warm_start);
+  ls.finish();
+  solver.finish();
+}
+
+}  // namespace
+
+nlohmann::json resolve_case_json(const CaseRequest& request) {
+  nlohmann::json root = load_json(request.path);
+  if (!root.is_object()) throw InputError(request.path + ": the case must be a JSON object");
+  std::string preset = request.preset;
+  if (preset.empty() && root.contains("preset") && root["preset"].is_string()) preset = root["preset"];
+  if (!preset.empty()) {
+    const Preset* p = find_preset(preset);
+    if (!p) {
+      std::string names;
+      for (const auto& q : presets()) names += (names.empty() ? "" : ", ") + q.name;
+      throw InputError("preset: unknown name '" + preset + "' (valid: " + names + ")");
+    }
+    root.merge_patch(p->patch);
+    root["preset"] = preset;
+  }
+  for (const auto& assignment : request.overrides) apply_override(root, assignment);
+  return root;
+}
+
+CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
+  JsonFields root(document, "", source);
+  CaseSpec spec;
+  spec.name = root.text("name", "case");
+  root.text("preset", "");
+  root.text("description", "");
+  spec.dimension = root.integer("dimension", 2, 2, 3);
+  spec.l0 = root.required_number("l0", 0.0, 100.0, true);
+
+  auto physics = root.object("physics");
+  spec.physics.density = physics.number("density", spec.physics.density, 0.0, 1e5, true);
+  spec.physics.viscosity = physics.number("viscosity", spec.physics.viscosity, 0.0, 1e3);
+  const Vec3 default_gravity = spec.dimension == 3 ? Vec3(0, 0, -9.81) : Vec3(0, -9.81, 0);
+  spec.physics.gravity = physics.vector("gravity", spec.dimension, default_gravity);
+  physics.finish();
+
+  auto time = root.object("time");
+  spec.time.dt = time.required_number("dt", 0.0, 10.0, true);
+  spec.time.end = time.required_number("end", 0.0, 1e6, true);
+  spec.time.output_interval = time.number("output_interval", spec.time.end / 10.0, 0.0, kHuge, true);
+  spec.time.probe_interval = time.number("probe_interval", 0.0, 0.0, kHuge);
+  time.finish();
+
+  read_geometry(root.object("geometry"), spec);
+  read_solver(root.object("solver"), spec.solver);
+
+  for (auto& p : root.objects("probes")) {
+    ProbeSpec probe;
+    probe.name = p.text("name", "");
+    if (probe.name.empty() || probe.name.find_first_of(",\"\n") != std::string::npos) {
+      p.fail("name", "missing or not a plain name (no commas or quotes)");
+    }
+    probe.position = p.required_vector("position", spec.dimension);
+    probe.sensor_radius = p.number("sensor_radius", 0.0, 0.0, kHuge);
+    p.finish();
+    spec.probes.push_back(probe);
+  }
+  root.finish();
+  return spec;
+}
+
+CaseSpec read_case(const CaseRequest& request) { return parse_case(resolve_case_json(request), request.path); }
+
+}  // namespace mps

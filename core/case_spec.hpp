@@ -1,0 +1,108 @@
+// The case model: everything a run needs, as plain values, after the case file
+// was read and checked (case_reader.hpp). Vectors of 2D cases have z = 0.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "particles.hpp"
+
+namespace mps {
+
+// A closed-bottom box whose inside holds the fluid; its walls are lattice
+// points outside the inner box, wall_layers deep, then dummy_layers more.
+struct TankSpec {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  int wall_layers = 2;
+  int dummy_layers = 2;
+  bool open_top = true;
+};
+
+// A solid block: its outer wall_layers of lattice points are wall particles,
+// the next dummy_layers are dummies, the core is empty.
+struct SolidBoxSpec {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  int wall_layers = 2;
+  int dummy_layers = 2;
+};
+
+struct FluidBoxSpec {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+};
+
+// A probe reads the pressure of the wall particle nearest its point; with a
+// sensor radius > 0 it also reports the mean over the wall particles inside it.
+struct ProbeSpec {
+  std::string name;
+  Vec3 position = Vec3::Zero();
+  double sensor_radius = 0.0;
+};
+
+struct LinearSolverSpec {
+  std::string name = "cg";
+  std::string preconditioner = "jacobi";
+  double tolerance = 1e-8;
+  int max_iterations = 2000;
+  bool warm_start = true;
+};
+
+// Interaction radii in units of l0 (EQUATIONS.md section A).
+struct RadiiSpec {
+  double number_density = 2.1;
+  double gradient = 2.1;
+  double laplacian = 4.0;
+};
+
+struct SolverSpec {
+  std::string kernel = "koshizuka";
+  std::string gradient = "pmin";
+  std::string laplacian = "standard";
+  std::string pressure = "pnd";
+  std::string lambda = "standard";
+  std::string free_surface = "pnd_beta";
+  double beta = 0.97;              // eq. 31
+  std::string turbulence = "none";
+  std::string collision = "none";
+  double collision_distance = 0.5;  // in l0 ([mps.c])
+  double restitution = 0.2;         // [mps.c]
+  // gamma of the PND source. Eq. 25 as printed has 1; measured here, gamma = 1 lets a still
+  // 2D tank (l0 = 0.02 m, dt = 2 ms) blow up within 1.5 s, gamma = 0.2 ([mps.c]) keeps it still.
+  double relaxation = 0.2;
+  double compressibility = 0.45e-9;  // alpha [1/Pa], water's; keeps clusters without a free surface solvable
+  RadiiSpec radii;
+  LinearSolverSpec linear_solver;
+};
+
+struct PhysicsSpec {
+  double density = 1000.0;
+  double viscosity = 1.0e-6;
+  Vec3 gravity = Vec3(0.0, -9.81, 0.0);
+};
+
+struct TimeSpec {
+  double dt = 1e-3;
+  double end = 1.0;
+  double output_interval = 0.1;
+  double probe_interval = 0.0;  // 0: every step
+};
+
+struct CaseSpec {
+  std::string name;
+  int dimension = 2;
+  double l0 = 0.01;
+  PhysicsSpec physics;
+  TimeSpec time;
+  std::vector<TankSpec> tanks;
+  std::vector<SolidBoxSpec> solid_boxes;
+  std::vector<FluidBoxSpec> fluid_boxes;
+  std::vector<ProbeSpec> probes;
+  SolverSpec solver;
+  bool has_domain = false;
+  Vec3 domain_min = Vec3::Zero();
+  Vec3 domain_max = Vec3::Zero();
+};
+
+}  // namespace mps

@@ -1,0 +1,151 @@
+#include "json_fields.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "errors.hpp"
+
+namespace mps {
+
+namespace {
+const nlohmann::json& empty_object() {
+  static const nlohmann::json empty = nlohmann::json::object();
+  return empty;
+}
+const nlohmann::json& empty_array() {
+  static const nlohmann::json empty = nlohmann::json::array();
+  return empty;
+}
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+std::string shown(const nlohmann::json& v) {
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+}  // namespace
+
+JsonFields::JsonFields(const nlohmann::json& object, std::string path, std::string source)
+    : object_(object), path_(std::move(path)), source_(std::move(source)) {
+  if (!object_.is_object()) {
+    throw InputError(source_ + ": " + (path_.empty() ? "the case" : path_) +
+                     ": expected a JSON object, got " + shown(object_));
+  }
+}
+
+std::string JsonFields::where(const std::string& key) const {
+  return source_ + ": " + (path_.empty() ? key : path_ + "." + key);
+}
+
+void JsonFields::fail(const std::string& key, const std::string& problem) const {
+  throw InputError(where(key) + ": " + problem);
+}
+
+bool JsonFields::has(const std::string& key) const { return object_.contains(key); }
+
+const nlohmann::json& JsonFields::value(const std::string& key) {
+  read_.insert(key);
+  return object_.at(key);
+}
+
+double JsonFields::number(const std::string& key, double fallback, double min, double max,
+                          bool min_exclusive) {
+  if (!has(key)) return fallback;
+  return required_number(key, min, max, min_exclusive);
+}
+
+double JsonFields::required_number(const std::string& key, double min, double max, bool min_exclusive) {
+  if (!has(key)) fail(key, "missing (a number is required)");
+  const auto& v = value(key);
+  if (!v.is_number()) fail(key, shown(v) + " is not a number");
+  const double x = v.get<double>();
+  const bool below = min_exclusive ? !(x > min) : !(x >= min);
+  if (!std::isfinite(x) || below || !(x <= max)) {
+    std::ostringstream range;
+    range << "must be " << (min_exclusive ? "> " : ">= ") << min << " and <= " << max;
+    fail(key, shown(v) + " is out of range (" + range.str() + ")");
+  }
+  return x;
+}
+
+int JsonFields::integer(const std::string& key, int fallback, int min, int max) {
+  if (!has(key)) return fallback;
+  const auto& v = value(key);
+  if (!v.is_number_integer()) fail(key, shown(v) + " is not an integer");
+  const long long x = v.get<long long>();
+  if (x < min || x > max) {
+    fail(key, shown(v) + " is out of range (allowed " + std::to_string(min) + " to " + std::to_string(max) + ")");
+  }
+  return static_cast<int>(x);
+}
+
+bool JsonFields::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const auto& v = value(key);
+  if (!v.is_boolean()) fail(key, shown(v) + " is not true or false");
+  return v.get<bool>();
+}
+
+std::string JsonFields::text(const std::string& key, const std::string& fallback) {
+  if (!has(key)) return fallback;
+  const auto& v = value(key);
+  if (!v.is_string()) fail(key, shown(v) + " is not a string");
+  return v.get<std::string>();
+}
+
+std::string JsonFields::name(const std::string& key, const std::string& fallback,
+                             const std::vector<std::string>& allowed) {
+  const std::string n = text(key, fallback);
+  for (const auto& a : allowed) {
+    if (a == n) return n;
+  }
+  fail(key, "unknown name '" + n + "' (valid: " + join(allowed) + ")");
+}
+
+Vec3 JsonFields::required_vector(const std::string& key, int dimension) {
+  if (!has(key)) fail(key, "missing (a vector of " + std::to_string(dimension) + " numbers is required)");
+  const auto& v = value(key);
+  if (!v.is_array() || static_cast<int>(v.size()) != dimension) {
+    fail(key, shown(v) + " is not a vector of " + std::to_string(dimension) + " numbers (the case's dimension)");
+  }
+  Vec3 out = Vec3::Zero();
+  for (int a = 0; a < dimension; ++a) {
+    if (!v[a].is_number() || !std::isfinite(v[a].get<double>())) {
+      fail(key, shown(v) + " has a component that is not a finite number");
+    }
+    out[a] = v[a].get<double>();
+  }
+  return out;
+}
+
+Vec3 JsonFields::vector(const std::string& key, int dimension, const Vec3& fallback) {
+  if (!has(key)) return fallback;
+  return required_vector(key, dimension);
+}
+
+JsonFields JsonFields::object(const std::string& key) {
+  const std::string path = path_.empty() ? key : path_ + "." + key;
+  if (!has(key)) return JsonFields(empty_object(), path, source_);
+  return JsonFields(value(key), path, source_);
+}
+
+std::vector<JsonFields> JsonFields::objects(const std::string& key) {
+  const std::string path = path_.empty() ? key : path_ + "." + key;
+  const auto& v = has(key) ? value(key) : empty_array();
+  if (!v.is_array()) fail(key, "expected a list of objects, got " + shown(v));
+  std::vector<JsonFields> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], path + "." + std::to_string(i), source_);
+  return out;
+}
+
+void JsonFields::finish() const {
+  for (auto it = object_.begin(); it != object_.end(); ++it) {
+    if (!read_.count(it.key())) {
+      throw InputError(where(it.key()) + ": unknown key (not part of the case format; check its spelling)");
+    }
+  }
+}
+
+}  // namespace mps

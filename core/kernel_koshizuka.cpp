@@ -1,0 +1,24 @@
+#include "kernel_koshizuka.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+namespace {
+// The weight is singular at r = 0; codes clamp r at a small fraction of re
+// (EQUATIONS.md, eq. 3) so that two particles on top of each other stay finite.
+constexpr double kMinimumDistanceFraction = 0.005;
+}  // namespace
+
+double KernelKoshizuka::weight(double r, double re) const {
+  if (r >= re) return 0.0;
+  return re / std::max(r, kMinimumDistanceFraction * re) - 1.0;
+}
+
+double KernelKoshizuka::derivative(double r, double re) const {
+  if (r >= re) return 0.0;
+  const double rc = std::max(r, kMinimumDistanceFraction * re);
+  return -re / (rc * rc);
+}
+
+}  // namespace mps

@@ -1,0 +1,13 @@
+// Eq. 3, Koshizuka & Oka (1996): w = re/r - 1 for r < re.
+#pragma once
+#include "kernel.hpp"
+
+namespace mps {
+
+class KernelKoshizuka final : public Kernel {
+ public:
+  double weight(double r, double re) const override;
+  double derivative(double r, double re) const override;
+};
+
+}  // namespace mps

@@ -1,0 +1,39 @@
+#include "lambda_model.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+void LambdaStandard::compute(const Particles& particles, const NeighbourSearch&, const Kernel&,
+                             const OperatorScale& scale, double, const std::vector<Vec3>&,
+                             std::vector<double>& lambda) const {
+  lambda.assign(particles.size(), scale.lambda);
+}
+
+void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch& neighbours,
+                              const Kernel& kernel, const OperatorScale& scale, double dt,
+                              const std::vector<Vec3>& velocity, std::vector<double>& lambda) const {
+  // A guard, not physics: lambda* must stay positive for the matrix to stay definite.
+  constexpr double kSmallestFraction = 0.1;
+  const long n = static_cast<long>(particles.size());
+  lambda.assign(n, scale.lambda);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (!particles.carries_pressure(i)) continue;
+    double sum_w = 0.0;
+    double sum_u2w = 0.0;
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+      const int j = neighbours.neighbour(k);
+      const double r = neighbours.distance(k);
+      if (r >= scale.re || particles.type[j] == ParticleType::lost) continue;
+      const double w = kernel.weight(r, scale.re);
+      sum_w += w;
+      sum_u2w += (velocity[j] - velocity[i]).squaredNorm() * w;
+    }
+    if (sum_w > 0.0) {
+      lambda[i] = std::max(kSmallestFraction * scale.lambda, scale.lambda - dt * dt * sum_u2w / sum_w);
+    }
+  }
+}
+
+}  // namespace mps

@@ -1,0 +1,24 @@
+#include "linear_solver_cholmod.hpp"
+
+#include <Eigen/CholmodSupport>
+
+namespace mps {
+
+SolveStats LinearSolverCholmod::solve(const SparseMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  const Eigen::SparseMatrix<double> column_major = a;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  solver.compute(column_major);
+  SolveStats stats;
+  if (solver.info() != Eigen::Success) {
+    stats.converged = false;
+    return stats;
+  }
+  x = solver.solve(b);
+  stats.iterations = 1;
+  const double norm_b = b.norm();
+  stats.relative_residual = norm_b > 0.0 ? (a * x - b).norm() / norm_b : 0.0;
+  stats.converged = solver.info() == Eigen::Success;
+  return stats;
+}
+
+}  // namespace mps

@@ -1,0 +1,30 @@
+#include "particles.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+const char* particle_type_name(ParticleType type) {
+  switch (type) {
+    case ParticleType::fluid: return "fluid";
+    case ParticleType::wall: return "wall";
+    case ParticleType::dummy: return "dummy";
+    case ParticleType::lost: return "lost";
+  }
+  return "unknown";
+}
+
+void Particles::add(const Vec3& x, const Vec3& u, ParticleType t) {
+  position.push_back(x);
+  velocity.push_back(u);
+  pressure.push_back(0.0);
+  number_density.push_back(0.0);
+  type.push_back(t);
+  free_surface.push_back(0);
+}
+
+std::size_t Particles::count(ParticleType t) const {
+  return static_cast<std::size_t>(std::count(type.begin(), type.end(), t));
+}
+
+}  // namespace mps

@@ -1,0 +1,40 @@
+// How a formulation turns the predicted state into pressure. The step asks it
+// where the pressure lives (at r* for the PND and EOS forms, at r^n for the
+// divergence forms: review Figure 2) and lets it compute p; no step loop copies.
+#pragma once
+#include <vector>
+
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operator_scale.hpp"
+#include "phase_timer.hpp"
+
+namespace mps {
+
+struct PressureContext {
+  Particles& particles;                   // pressure is written here; number_density and free_surface are set
+  const NeighbourSearch& neighbours;      // at the positions the formulation asked for
+  const Kernel& kernel;
+  const ReferenceScales& scales;
+  const std::vector<double>& lambda;      // per particle (eqs. 15 or 30)
+  const std::vector<Vec3>& velocity;      // u*, the predicted velocity
+  double dt = 0.0;
+  double density = 0.0;
+  PhaseTimer& timer;
+};
+
+struct PressureStats {
+  int iterations = 0;
+  double relative_residual = 0.0;
+  bool converged = true;
+};
+
+class PressureFormulation {
+ public:
+  virtual ~PressureFormulation() = default;
+  // true: move particles to r* = r^n + dt u* and search again before the pressure.
+  virtual bool evaluates_at_predicted_positions() const = 0;
+  virtual PressureStats compute(PressureContext& context) = 0;
+};
+
+}  // namespace mps

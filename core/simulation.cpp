@@ -1,0 +1,217 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "errors.hpp"
+#include "reference_values.hpp"
+#include "scene_builder.hpp"
+
+namespace mps {
+
+namespace {
+
+OperatorScale scale_for(const Kernel& kernel, double re_over_l0, double l0, int dimension) {
+  const LatticeSums sums = lattice_sums(kernel, re_over_l0 * l0, l0, dimension);
+  return OperatorScale{re_over_l0 * l0, sums.n0, sums.lambda};
+}
+
+// A particle may move at most this many l0 in one step before the run is called unstable.
+constexpr double kCourantLimit = 1.0;
+
+}  // namespace
+
+Simulation::Simulation(const CaseSpec& spec)
+    : spec_(spec),
+      particles_(build_particles(spec)),
+      models_(make_models(spec.solver, spec.l0)),
+      probes_(spec.probes, particles_) {
+  const int d = spec_.dimension;
+  const double l0 = spec_.l0;
+  const auto& radii = spec_.solver.radii;
+  scales_.number_density = scale_for(*models_.kernel, radii.number_density, l0, d);
+  scales_.gradient = scale_for(*models_.kernel, radii.gradient, l0, d);
+  scales_.laplacian = scale_for(*models_.kernel, radii.laplacian, l0, d);
+  const double re_max = l0 * std::max({radii.number_density, radii.gradient, radii.laplacian});
+
+  if (particles_.count(ParticleType::fluid) == 0) {
+    throw InputError(spec_.name + ": geometry.fluid_boxes: no fluid particle lies inside the fluid boxes");
+  }
+  if (spec_.has_domain) {
+    domain_min_ = spec_.domain_min;
+    domain_max_ = spec_.domain_max;
+  } else {
+    // The particles' box with room for splashes: a band of re around it and the
+    // height of the scene again above it.
+    domain_min_ = domain_max_ = particles_.position[0];
+    for (const auto& x : particles_.position) {
+      domain_min_ = domain_min_.cwiseMin(x);
+      domain_max_ = domain_max_.cwiseMax(x);
+    }
+    const int up = d - 1;
+    const double height = domain_max_[up] - domain_min_[up];
+    for (int a = 0; a < d; ++a) {
+      domain_min_[a] -= 2.0 * re_max;
+      domain_max_[a] += 2.0 * re_max;
+    }
+    domain_max_[up] += height;
+  }
+  neighbours_.configure(domain_min_, domain_max_, re_max, d);
+  for (const auto& x : particles_.position) {
+    if (!neighbours_.contains(x)) {
+      throw InputError(spec_.name + ": geometry.domain: particles of the geometry lie outside the domain box");
+    }
+  }
+  // The initial state's number density and surface, so that frame 0 shows them.
+  neighbours_.build(particles_.position, particles_.type);
+  compute_number_density();
+  models_.free_surface->flag(particles_, scales_.number_density.n0);
+}
+
+long Simulation::steps_to_reach(double t) const {
+  // A thousandth of a step of tolerance: t = k interval must not need one step more.
+  return static_cast<long>(std::ceil(t / spec_.time.dt - 1e-3));
+}
+
+std::vector<double> Simulation::output_times() const {
+  std::vector<double> times;
+  const double interval = spec_.time.output_interval;
+  const long count = static_cast<long>(std::floor(spec_.time.end / interval + 1e-9));
+  for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * interval);
+  if (spec_.time.end - times.back() > 1e-9 * interval) times.push_back(spec_.time.end);
+  return times;
+}
+
+void Simulation::advance_to(double t, const std::function<void()>& after_step) {
+  const long target = steps_to_reach(t);
+  while (stats_.steps < target) {
+    step();
+    if (after_step) after_step();
+  }
+}
+
+void Simulation::compute_number_density() {
+  const long n = static_cast<long>(particles_.size());
+  const double re = scales_.number_density.re;
+  const Kernel& kernel = *models_.kernel;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {
+      if (particles_.type[neighbours_.neighbour(k)] == ParticleType::lost) continue;
+      sum += kernel.weight(neighbours_.distance(k), re);
+    }
+    particles_.number_density[i] = sum;
+  }
+}
+
+// Eq. 32, first half: u* = u^n + dt (nu <lap u>^n + g).
+void Simulation::predict_velocity() {
+  models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, work_);
+  const double dt = spec_.time.dt;
+  const double nu = spec_.physics.viscosity;
+  const Vec3 g = spec_.physics.gravity;
+  const long n = static_cast<long>(particles_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (particles_.is_fluid(i)) particles_.velocity[i] += dt * (nu * work_[i] + g);
+  }
+}
+
+void Simulation::mark_lost_particles() {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.is_fluid(i) && !neighbours_.contains(particles_.position[i])) {
+      particles_.type[i] = ParticleType::lost;
+      particles_.velocity[i].setZero();
+      particles_.pressure[i] = 0.0;
+      ++stats_.particles_lost;
+    }
+  }
+}
+
+void Simulation::check_finite(const char* phase) const {
+  const auto bad = [&](const char* field, std::size_t i) {
+    std::ostringstream why;
+    why << "NaN or Inf in field '" << field << "' of particle " << i << " after " << phase << " at step "
+        << stats_.steps + 1 << " (t = " << time() << " s)";
+    throw SimulationFailure(why.str());
+  };
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (!particles_.position[i].allFinite()) bad("position", i);
+    if (!particles_.velocity[i].allFinite()) bad("velocity", i);
+    if (!std::isfinite(particles_.pressure[i])) bad("pressure", i);
+  }
+}
+
+void Simulation::step() {
+  const double dt = spec_.time.dt;
+  const double rho = spec_.physics.density;
+  const long n = static_cast<long>(particles_.size());
+  {
+    PhaseTimer::Scope scope(timer_, "neighbours");
+    neighbours_.build(particles_.position, particles_.type);
+  }
+  {
+    PhaseTimer::Scope scope(timer_, "explicit_terms");
+    predict_velocity();
+  }
+  const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
+  if (at_predicted) {
+    // r* = r^n + dt u*, then a second search at r* (EQUATIONS.md B, PND-based step 4).
+    PhaseTimer::Scope scope(timer_, "neighbours");
+    start_position_ = particles_.position;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (particles_.is_fluid(i)) particles_.position[i] += dt * particles_.velocity[i];
+    }
+    mark_lost_particles();
+    neighbours_.build(particles_.position, particles_.type);
+  }
+  if (models_.collision) {
+    PhaseTimer::Scope scope(timer_, "collision");
+    models_.collision->apply(particles_, neighbours_, dt);
+    neighbours_.refresh_distances(particles_.position);
+  }
+  PressureStats pressure_stats;
+  {
+    PhaseTimer::Scope scope(timer_, "pressure_assembly");
+    compute_number_density();
+    models_.free_surface->flag(particles_, scales_.number_density.n0);
+    models_.lambda->compute(particles_, neighbours_, *models_.kernel, scales_.laplacian, dt, particles_.velocity,
+                            lambda_);
+  }
+  PressureContext context{particles_, neighbours_, *models_.kernel, scales_, lambda_, particles_.velocity,
+                          dt,         rho,         timer_};
+  pressure_stats = models_.pressure->compute(context);
+  {
+    PhaseTimer::Scope scope(timer_, "correction");
+    models_.gradient->accelerate(particles_, neighbours_, *models_.kernel, scales_.gradient, rho, work_);
+    double max_speed = 0.0;
+    // Eq. 32 second half and eq. 33: u^{n+1} = u* - (dt/rho) grad p; r^{n+1} = r^n + dt u^{n+1}.
+#pragma omp parallel for schedule(static) reduction(max : max_speed)
+    for (long i = 0; i < n; ++i) {
+      if (!particles_.is_fluid(i)) continue;
+      particles_.velocity[i] += dt * work_[i];
+      const Vec3& base = at_predicted ? start_position_[i] : particles_.position[i];
+      particles_.position[i] = base + dt * particles_.velocity[i];
+      max_speed = std::max(max_speed, particles_.velocity[i].norm());
+    }
+    mark_lost_particles();
+    stats_.courant = max_speed * dt / spec_.l0;
+  }
+  check_finite("the pressure correction");
+  ++stats_.steps;
+  stats_.max_courant = std::max(stats_.max_courant, stats_.courant);
+  stats_.solver_iterations_last = pressure_stats.iterations;
+  stats_.solver_iterations_total += pressure_stats.iterations;
+  stats_.solver_iterations_max = std::max(stats_.solver_iterations_max, pressure_stats.iterations);
+  if (stats_.courant > kCourantLimit) {
+    std::ostringstream why;
+    why << "Courant number " << stats_.courant << " exceeded " << kCourantLimit << " at step " << stats_.steps
+        << " (t = " << time() << " s): reduce time.dt";
+    throw SimulationFailure(why.str());
+  }
+}
+
+}  // namespace mps

@@ -1,0 +1,76 @@
+// One MPS run: the particles, the chosen models and the semi-implicit step
+// (predictor-corrector, review eqs. 32-33, EQUATIONS.md section B). The mps
+// command and the VTK source both drive this class, so a case gives the same
+// numbers through either.
+#pragma once
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "case_spec.hpp"
+#include "catalogue.hpp"
+#include "neighbour_search.hpp"
+#include "operator_scale.hpp"
+#include "phase_timer.hpp"
+#include "probes.hpp"
+
+namespace mps {
+
+struct RunStatistics {
+  long steps = 0;
+  double courant = 0.0;      // of the last step: max |u| dt / l0
+  double max_courant = 0.0;
+  long solver_iterations_total = 0;
+  int solver_iterations_max = 0;
+  int solver_iterations_last = 0;
+  long particles_lost = 0;   // left the domain box
+  double mean_solver_iterations() const {
+    return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
+  }
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const CaseSpec& spec);
+
+  const CaseSpec& spec() const { return spec_; }
+  const Particles& particles() const { return particles_; }
+  const ReferenceScales& scales() const { return scales_; }
+  const ProbeSet& probes() const { return probes_; }
+  const RunStatistics& statistics() const { return stats_; }
+  const PhaseTimer& timer() const { return timer_; }
+  // Time is step count x dt, so output times are met without drift.
+  double time() const { return static_cast<double>(stats_.steps) * spec_.time.dt; }
+  long steps() const { return stats_.steps; }
+  Vec3 domain_min() const { return domain_min_; }
+  Vec3 domain_max() const { return domain_max_; }
+
+  // Throws SimulationFailure (NaN, Courant number above 1, diverged solve).
+  void step();
+  // Steps until time() reaches t; after_step runs after every step.
+  void advance_to(double t, const std::function<void()>& after_step = {});
+  // 0, output_interval, 2 output_interval, ... up to and including the end time.
+  std::vector<double> output_times() const;
+  long steps_to_reach(double t) const;
+
+ private:
+  void compute_number_density();
+  void predict_velocity();
+  void mark_lost_particles();
+  void check_finite(const char* phase) const;
+
+  CaseSpec spec_;
+  Particles particles_;
+  SolverModels models_;
+  ReferenceScales scales_;
+  ProbeSet probes_;
+  NeighbourSearch neighbours_;
+  PhaseTimer timer_;
+  RunStatistics stats_;
+  Vec3 domain_min_, domain_max_;
+  std::vector<Vec3> start_position_;  // r^n while the formulation works at r*
+  std::vector<Vec3> work_;            // viscous Laplacian, then pressure acceleration
+  std::vector<double> lambda_;
+};
+
+}  // namespace mps

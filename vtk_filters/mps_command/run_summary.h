@@ -1,0 +1,10 @@
+// summary.json of a run (DESIGN.md contract): status, particles by type, steps,
+// times by phase, particle-steps per second, Courant number, solver iterations.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "simulation.hpp"
+
+nlohmann::json run_summary(const mps::Simulation& simulation, const std::string& status, double wall_time_s,
+                           double output_s);
