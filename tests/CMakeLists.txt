@@ -1,1 +1,11 @@
+# Tests mirror the layers: core/ (GoogleTest unit tests of the solver),
+# integration/ (the mps command on real cases), pvpython/ (the VTK layer in ParaView).
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include(GoogleTest)
 
+set(MPS_SYSTEM_PYTHON /usr/bin/python3)  # Debian's interpreter: the one that sees numpy
+set(MPS_TEST_OUTPUT "${CMAKE_BINARY_DIR}/test_output")
+
+add_subdirectory(core)
+add_subdirectory(integration)
