@@ -1,6 +1,5 @@
 # The VTK layer: one VTK module (MPS::Filters, built against ParaView's VTK) used
 # by the mps command and by the ParaView plugin, so both run a case the same way.
-find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/module/vtk.module"
