@@ -16,6 +16,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(MPS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared folder (reference data)")
 
 add_subdirectory(core)
+add_subdirectory(geometry)        # CGAL + gmsh: shapes to particle layers
 # ParaView brings the one VTK of the project; found here so that its targets
 # (VTK::*, ParaView::pvpython) are visible to vtk_filters/ and tests/ alike.
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)

@@ -23,6 +23,7 @@ add_library(mps_core
   presets.cpp
   probes.cpp
   reference_values.cpp
+  lattice_scene.cpp
   scene_builder.cpp
   simulation.cpp
   viscous_laplacian.cpp)

@@ -1,5 +1,6 @@
 #include "case_reader.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -72,7 +73,71 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   *node = value;
 }
 
-void read_geometry(JsonFields geometry, CaseSpec& spec) {
+// Length units a shape file may be drawn in, as factors to metres.
+double unit_factor(JsonFields& entry) {
+  const std::string unit = entry.name("units", "m", {"m", "cm", "mm", "in", "ft"});
+  if (unit == "cm") return 0.01;
+  if (unit == "mm") return 0.001;
+  if (unit == "in") return 0.0254;
+  if (unit == "ft") return 0.3048;
+  return 1.0;
+}
+
+// The fields every shape entry shares: a file (or a 2D polygon) and its placement.
+ShapeSource read_shape_source(JsonFields& entry, int dimension, const std::string& case_file) {
+  ShapeSource shape;
+  shape.file = entry.text("file", "");
+  shape.polygon = entry.vectors("polygon", 2);
+  if (shape.file.empty() == shape.polygon.empty()) entry.fail("file", "give either a file or a polygon");
+  if (!shape.polygon.empty() && dimension != 2) entry.fail("polygon", "polygons are for 2D cases (use a file)");
+  if (!shape.polygon.empty() && shape.polygon.size() < 3) entry.fail("polygon", "needs at least 3 corners");
+  shape.where = entry.where(shape.file.empty() ? "polygon" : "file");
+  if (!shape.file.empty() && std::filesystem::path(shape.file).is_relative()) {
+    shape.file = (std::filesystem::path(case_file).parent_path() / shape.file).lexically_normal().string();
+  }
+  shape.scale = entry.number("scale", 1.0, 0.0, 1e6, true) * unit_factor(entry);
+  shape.translate = entry.vector("translate", dimension, Vec3::Zero());
+  if (dimension == 3) {
+    shape.rotate_deg = entry.vector("rotate_deg", 3, Vec3::Zero());
+  } else {
+    shape.rotate_deg.z() = entry.number("rotate_deg", 0.0, -360.0, 360.0);
+  }
+  shape.repair = entry.boolean("repair", false);
+  return shape;
+}
+
+void read_region_of_interest(JsonFields& geometry, CaseSpec& spec) {
+  if (!geometry.has("region_of_interest")) return;
+  auto box = geometry.object("region_of_interest");
+  spec.has_region_of_interest = true;
+  spec.region_min = box.required_vector("min", spec.dimension);
+  spec.region_max = box.required_vector("max", spec.dimension);
+  for (int a = 0; a < spec.dimension; ++a) {
+    if (!(spec.region_max[a] > spec.region_min[a])) box.fail("max", "must exceed min in every component");
+  }
+  box.finish();
+}
+
+void read_mesh_shapes(JsonFields& geometry, CaseSpec& spec, const std::string& case_file) {
+  const int max_layers = 8;
+  for (auto& s : geometry.objects("solids")) {
+    MeshSolidSpec solid;
+    solid.shape = read_shape_source(s, spec.dimension, case_file);
+    solid.wall_layers = s.integer("wall_layers", 2, 1, max_layers);
+    solid.dummy_layers = s.integer("dummy_layers", 2, 0, max_layers);
+    s.finish();
+    spec.mesh_solids.push_back(solid);
+  }
+  for (auto& f : geometry.objects("fluid_meshes")) {
+    MeshFluidSpec fluid;
+    fluid.shape = read_shape_source(f, spec.dimension, case_file);
+    fluid.velocity = f.vector("velocity", spec.dimension, Vec3::Zero());
+    f.finish();
+    spec.mesh_fluids.push_back(fluid);
+  }
+}
+
+void read_geometry(JsonFields geometry, CaseSpec& spec, const std::string& case_file) {
   const int d = spec.dimension;
   const int max_layers = 8;
   for (auto& t : geometry.objects("tanks")) {
@@ -118,7 +183,11 @@ void read_geometry(JsonFields geometry, CaseSpec& spec) {
     spec.domain_max = domain.required_vector("max", d);
     domain.finish();
   }
-  if (spec.fluid_boxes.empty()) geometry.fail("fluid_boxes", "missing (a case needs at least one fluid box)");
+  read_mesh_shapes(geometry, spec, case_file);
+  read_region_of_interest(geometry, spec);
+  if (spec.fluid_boxes.empty() && spec.mesh_fluids.empty()) {
+    geometry.fail("fluid_boxes", "missing (a case needs at least one fluid box or fluid mesh)");
+  }
   geometry.finish();
 }
 
@@ -196,7 +265,7 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
   spec.time.probe_interval = time.number("probe_interval", 0.0, 0.0, kHuge);
   time.finish();
 
-  read_geometry(root.object("geometry"), spec);
+  read_geometry(root.object("geometry"), spec, source);
   read_solver(root.object("solver"), spec.solver);
 
   for (auto& p : root.objects("probes")) {

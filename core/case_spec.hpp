@@ -33,6 +33,34 @@ struct FluidBoxSpec {
   Vec3 velocity = Vec3::Zero();
 };
 
+// A shape from a file (STL, OBJ, PLY, STEP, IGES, BREP; a gmsh .geo in 2D) or a
+// 2D polygon, placed in the case: x_case = R(rotate_deg) (scale x_file) + translate,
+// R rotating about x, then y, then z (2D: about z only). geometry/ reads it;
+// core only carries it (build_particles refuses cases that have such shapes).
+struct ShapeSource {
+  std::string file;            // absolute, or made so from the case file's folder
+  std::vector<Vec3> polygon;   // 2D outline, when there is no file
+  double scale = 1.0;          // units included (mm: 0.001)
+  Vec3 translate = Vec3::Zero();
+  Vec3 rotate_deg = Vec3::Zero();
+  bool repair = false;         // mend holes and self-intersections instead of refusing them
+  std::string where;           // "case.json: geometry.solids.0", for messages
+};
+
+// A solid shape: lattice points inside it at depth [0, wall_layers l0) from its
+// surface are wall particles, the next dummy_layers l0 dummies.
+struct MeshSolidSpec {
+  ShapeSource shape;
+  int wall_layers = 2;
+  int dummy_layers = 2;
+};
+
+// A closed shape filled with fluid (minus the solids).
+struct MeshFluidSpec {
+  ShapeSource shape;
+  Vec3 velocity = Vec3::Zero();
+};
+
 // A probe reads the pressure of the wall particle nearest its point; with a
 // sensor radius > 0 it also reports the mean over the wall particles inside it.
 struct ProbeSpec {
@@ -98,6 +126,12 @@ struct CaseSpec {
   std::vector<TankSpec> tanks;
   std::vector<SolidBoxSpec> solid_boxes;
   std::vector<FluidBoxSpec> fluid_boxes;
+  std::vector<MeshSolidSpec> mesh_solids;   // geometry.solids
+  std::vector<MeshFluidSpec> mesh_fluids;   // geometry.fluid_meshes
+  // Wall and dummy particles are kept only inside this box (where the fluid can reach).
+  bool has_region_of_interest = false;
+  Vec3 region_min = Vec3::Zero();
+  Vec3 region_max = Vec3::Zero();
   std::vector<ProbeSpec> probes;
   SolverSpec solver;
   bool has_domain = false;

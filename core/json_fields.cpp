@@ -120,6 +120,21 @@ Vec3 JsonFields::required_vector(const std::string& key, int dimension) {
   return out;
 }
 
+std::vector<Vec3> JsonFields::vectors(const std::string& key, int dimension) {
+  std::vector<Vec3> out;
+  if (!has(key)) return out;
+  const auto& list = value(key);
+  if (!list.is_array()) fail(key, "expected a list of points, got " + shown(list));
+  // Each point is checked as a vector field of its own, named key.<index>.
+  const std::string path = path_.empty() ? key : path_ + "." + key;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json one = {{std::to_string(i), list[i]}};
+    JsonFields entry(one, path, source_);
+    out.push_back(entry.required_vector(std::to_string(i), dimension));
+  }
+  return out;
+}
+
 Vec3 JsonFields::vector(const std::string& key, int dimension, const Vec3& fallback) {
   if (!has(key)) return fallback;
   return required_vector(key, dimension);

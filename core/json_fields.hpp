@@ -26,6 +26,8 @@ class JsonFields {
   // A vector of `dimension` finite components; z is 0 for 2D cases.
   Vec3 vector(const std::string& key, int dimension, const Vec3& fallback);
   Vec3 required_vector(const std::string& key, int dimension);
+  // A list of such vectors (a polygon's corners); [] when absent.
+  std::vector<Vec3> vectors(const std::string& key, int dimension);
   JsonFields object(const std::string& key);  // {} when absent
   std::vector<JsonFields> objects(const std::string& key);  // [] when absent
   void finish() const;

@@ -17,14 +17,25 @@ OperatorScale scale_for(const Kernel& kernel, double re_over_l0, double l0, int 
   return OperatorScale{re_over_l0 * l0, sums.n0, sums.lambda};
 }
 
+Particles particles_of_boxes(const CaseSpec& spec) {
+  if (!spec.mesh_solids.empty() || !spec.mesh_fluids.empty()) {
+    const auto& shape = spec.mesh_solids.empty() ? spec.mesh_fluids[0].shape : spec.mesh_solids[0].shape;
+    throw InputError(shape.where + ": mesh shapes are built by the geometry layer (mps::geometry::build_scene), "
+                     "which this front end does not use");
+  }
+  return build_particles(spec);
+}
+
 // A particle may move at most this many l0 in one step before the run is called unstable.
 constexpr double kCourantLimit = 1.0;
 
 }  // namespace
 
-Simulation::Simulation(const CaseSpec& spec)
+Simulation::Simulation(const CaseSpec& spec) : Simulation(spec, particles_of_boxes(spec)) {}
+
+Simulation::Simulation(const CaseSpec& spec, Particles particles)
     : spec_(spec),
-      particles_(build_particles(spec)),
+      particles_(std::move(particles)),
       models_(make_models(spec.solver, spec.l0)),
       probes_(spec.probes, particles_) {
   const int d = spec_.dimension;

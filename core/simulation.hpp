@@ -31,7 +31,12 @@ struct RunStatistics {
 
 class Simulation {
  public:
+  // Builds the particles from the case's boxes; a case with mesh shapes
+  // (geometry.solids, geometry.fluid_meshes) needs geometry/'s build_scene and
+  // the constructor below, and is refused here with an InputError.
   explicit Simulation(const CaseSpec& spec);
+  // Runs the given particles (e.g. mps::geometry::build_scene(spec)).
+  Simulation(const CaseSpec& spec, Particles particles);
 
   const CaseSpec& spec() const { return spec_; }
   const Particles& particles() const { return particles_; }

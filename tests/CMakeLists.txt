@@ -9,3 +9,4 @@ set(MPS_TEST_OUTPUT "${CMAKE_BINARY_DIR}/test_output")
 
 add_subdirectory(core)
 add_subdirectory(integration)
+add_subdirectory(geometry)

@@ -6,3 +6,4 @@
 
 int mps_run(const std::vector<std::string>& args);
 int mps_list(const std::vector<std::string>& args);
+int mps_particles(const std::vector<std::string>& args);

@@ -8,7 +8,8 @@
 namespace {
 constexpr const char* kUsage =
     "usage: mps run CASE.json [--out DIR] [--preset NAME] [--set dotted.key=value ...] [--quiet]\n"
-    "       mps list [--json]\n";
+    "       mps list [--json]\n"
+    "       mps particles GEOMETRY --l0 X --layers W,D --out FILE.vtp [--scale S] [--repair]\n";
 }
 
 int main(int argc, char** argv) {
@@ -20,10 +21,11 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "run") return mps_run(args);
   if (command == "list") return mps_list(args);
+  if (command == "particles") return mps_particles(args);
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;
   }
-  std::cerr << "mps: unknown command '" << command << "' (valid: run, list)\n";
+  std::cerr << "mps: unknown command '" << command << "' (valid: run, list, particles)\n";
   return 2;
 }

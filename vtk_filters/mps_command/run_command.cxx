@@ -10,6 +10,7 @@
 #include "mpsRunOutput.h"
 #include "progress_line.h"
 #include "run_summary.h"
+#include "build_scene.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -81,7 +82,10 @@ int mps_run(const std::vector<std::string>& args) {
     arguments = parse_arguments(args);
     resolved = mps::resolve_case_json(arguments.request);
     const mps::CaseSpec spec = mps::parse_case(resolved, arguments.request.path);
-    simulation = std::make_unique<mps::Simulation>(spec);
+    // geometry/ builds boxes and mesh shapes alike; its warnings (repairs, overlaps) go to stderr.
+    mps::geometry::Scene scene = mps::geometry::build_scene(spec);
+    for (const auto& w : scene.warnings) std::cerr << "mps: warning: " << w << "\n";
+    simulation = std::make_unique<mps::Simulation>(spec, std::move(scene.particles));
   } catch (const mps::InputError& e) {
     std::cerr << "mps: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,19 @@
+# geometry/: shape files to particle layers, and the solver on scenes built from them.
+add_library(mps_test_shape_files STATIC shape_files.cpp)
+target_link_libraries(mps_test_shape_files PUBLIC mps_geometry mps_core PRIVATE ${GMSH_LIBRARY})
+target_include_directories(mps_test_shape_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${GMSH_INCLUDE_DIR})
+
+function(mps_geometry_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE mps_test_shape_files mps_geometry GTest::gtest_main)
+  gtest_discover_tests(${name} TEST_PREFIX "geometry." DISCOVERY_TIMEOUT 30)
+endfunction()
+
+mps_geometry_test(particle_layers_test)
+target_compile_definitions(particle_layers_test PRIVATE MPS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+mps_geometry_test(hydrostatic_from_stl_test)
+target_compile_definitions(hydrostatic_from_stl_test PRIVATE MPS_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+add_test(NAME geometry.particles_command_refuses_an_open_stl
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/particles_command_check.py $<TARGET_FILE:mps>
+          ${MPS_TEST_OUTPUT}/particles_command)

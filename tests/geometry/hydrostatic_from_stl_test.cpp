@@ -1,0 +1,54 @@
+// The 3D hydrostatic tank of cases/hydrostatic_3d, its tank drawn as an STL
+// (an open-top cup) instead of a box: the floor probe must read rho g H.
+#include <gtest/gtest.h>
+
+#include "build_scene.hpp"
+#include "case_reader.hpp"
+#include "shape_files.hpp"
+#include "simulation.hpp"
+
+namespace {
+
+using mps::Vec3;
+
+TEST(HydrostaticFromStl, FloorProbeReadsRhoGHWithinFivePercent) {
+  mps::CaseRequest request;
+  request.path = MPS_CASES_DIR "/hydrostatic_3d/case.json";
+  mps::CaseSpec spec = mps::read_case(request);
+  ASSERT_EQ(spec.tanks.size(), 1u);
+  const mps::TankSpec tank = spec.tanks[0];
+  spec.tanks.clear();
+  // Material thick enough that depths from the outer faces never reach the inner layers.
+  const int layers = tank.wall_layers + tank.dummy_layers;
+  const double thickness = 2.5 * layers * spec.l0;
+  const std::string stl = mps::test::scratch_folder("hydrostatic") + "/tank.stl";
+  mps::test::write_tank_stl(stl, tank.min, tank.max, thickness);
+  mps::MeshSolidSpec solid;
+  solid.shape.file = stl;
+  solid.shape.where = stl;
+  solid.wall_layers = tank.wall_layers;
+  solid.dummy_layers = tank.dummy_layers;
+  spec.mesh_solids.push_back(solid);
+  // Only the layers the water can reach: the outer faces' layers are dropped.
+  spec.has_region_of_interest = true;
+  spec.region_min = tank.min - Vec3::Constant(layers * spec.l0);
+  spec.region_max = tank.max + Vec3::Constant(layers * spec.l0);
+
+  mps::Simulation sim(spec, mps::geometry::build_scene(spec).particles);
+  const double end = spec.time.end, window = 0.5;
+  double sum = 0.0;
+  long samples = 0;
+  sim.advance_to(end, [&] {
+    if (sim.time() < end - window - 1e-9) return;
+    sum += sim.probes().read(sim.particles())[0];
+    ++samples;
+  });
+  const auto& fluid = spec.fluid_boxes[0];
+  const double height = fluid.max.z() - fluid.min.z();
+  const double expected = spec.physics.density * -spec.physics.gravity.z() * height;
+  ASSERT_GT(samples, 0);
+  EXPECT_NEAR(sum / samples, expected, 0.05 * expected);
+  EXPECT_EQ(sim.particles().count(mps::ParticleType::lost), 0u);
+}
+
+}  // namespace
