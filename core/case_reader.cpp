@@ -276,6 +276,10 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
     }
     probe.position = p.required_vector("position", spec.dimension);
     probe.sensor_radius = p.number("sensor_radius", 0.0, 0.0, kHuge);
+    probe.normal = p.vector("normal", spec.dimension, Vec3::Zero());
+    if (probe.sensor_radius > 0.0 && !(probe.normal.norm() > 0.0)) {
+      p.fail("normal", "missing or zero (a probe with a sensor_radius needs the wall's normal)");
+    }
     p.finish();
     spec.probes.push_back(probe);
   }

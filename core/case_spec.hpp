@@ -62,11 +62,13 @@ struct MeshFluidSpec {
 };
 
 // A probe reads the pressure of the wall particle nearest its point; with a
-// sensor radius > 0 it also reports the mean over the wall particles inside it.
+// sensor radius > 0 it also reports what a sensor face of that radius, lying in
+// the wall with the given normal, sees (probes.hpp).
 struct ProbeSpec {
   std::string name;
   Vec3 position = Vec3::Zero();
   double sensor_radius = 0.0;
+  Vec3 normal = Vec3::Zero();  // the wall's normal at the sensor; needed with a sensor radius
 };
 
 struct LinearSolverSpec {

@@ -1,7 +1,9 @@
 // Wall-pressure probes. A probe reads the pressure of the wall particle nearest
-// its point (the review's reading of P); with a sensor radius it also gives the
-// mean over the wall particles within that radius of the point (a sensor face).
-// Walls do not move, so the particles are chosen once.
+// its point (the review's reading of P). With a sensor radius it also gives what
+// a flush-mounted sensor face sees: the face (a segment in 2D, a disc in 3D,
+// centred on the point, normal to the wall's normal) is sampled evenly and each
+// sample takes the pressure of its nearest wall particle, so each particle counts
+// with the share of the face it covers. Walls do not move: particles are chosen once.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,7 +11,6 @@
 #include "case_spec.hpp"
 
 namespace mps {
-
 
 class ProbeSet {
  public:
@@ -23,7 +24,7 @@ class ProbeSet {
   struct Probe {
     std::string name;
     std::size_t nearest;
-    std::vector<std::size_t> sensor;
+    std::vector<std::size_t> face_samples;  // the nearest wall particle of each face sample
   };
   std::vector<Probe> probes_;
 };

@@ -17,7 +17,7 @@ int mps_list(const std::vector<std::string>& args) {
   for (const auto& category : mps::catalogue()) {
     for (const auto& e : category.entries) out[category.name][e.name] = e.description;
   }
-  for (const auto& p : mps::presets()) out["preset"][p.name] = p.description;
+  for (const auto& p : mps::presets()) out["preset"][p.name] = {{"description", p.description}, {"patch", p.patch}};
   if (as_json) {
     std::cout << out.dump(2) << "\n";
     return 0;
@@ -25,7 +25,8 @@ int mps_list(const std::vector<std::string>& args) {
   for (const auto& [category, entries] : out.items()) {
     std::cout << category << ":\n";
     for (const auto& [name, description] : entries.items()) {
-      std::cout << "  " << std::left << std::setw(20) << name << " " << description.get<std::string>() << "\n";
+      const auto& text = description.is_object() ? description["description"] : description;
+      std::cout << "  " << std::left << std::setw(20) << name << " " << text.get<std::string>() << "\n";
     }
   }
   return 0;
