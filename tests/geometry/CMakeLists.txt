@@ -17,3 +17,5 @@ target_compile_definitions(hydrostatic_from_stl_test PRIVATE MPS_CASES_DIR="${PR
 add_test(NAME geometry.particles_command_refuses_an_open_stl
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/particles_command_check.py $<TARGET_FILE:mps>
           ${MPS_TEST_OUTPUT}/particles_command)
+mps_geometry_test(ship_deck_test)
+target_compile_definitions(ship_deck_test PRIVATE MPS_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -1,0 +1,24 @@
+#!/bin/sh
+# Runs the ship-deck green-water case (3D, then its 2D centreline section) and
+# writes the deckhouse pressure histories and snapshots of the flow.
+# Usage: cases/ship_deck_green_water/run.sh [MPS] [OUT]   (defaults: build/bin/mps, out/ship_deck_green_water)
+set -e
+here=$(cd "$(dirname "$0")" && pwd)
+mps=${1:-build/bin/mps}
+out=${2:-out/ship_deck_green_water}
+mkdir -p "$out"
+# ship_deck.step is committed (small text); its STL export is made here, for a look or for an STL case.
+if command -v gmsh >/dev/null; then gmsh "$here/ship_deck.geo" -2 -o "$out/ship_deck.stl" >/dev/null; fi
+"$mps" particles "$here/ship_deck.step" --l0 0.02 --layers 2,2 --out "$out/ship_deck_layers.vtp"
+"$mps" run "$here/case.json" --out "$out/3d"
+"$mps" run "$here/case_2d.json" --out "$out/2d"
+# Rendering needs an X display (Debian's ParaView has no offscreen path). A private
+# Xvfb rather than xvfb-run: xvfb-run's xauth step failed here ("bad X server connection").
+if [ -z "$DISPLAY" ]; then
+  export DISPLAY=:$(( $$ % 500 + 200 ))
+  Xvfb "$DISPLAY" -screen 0 1280x1024x24 >/dev/null 2>&1 &
+  xvfb=$!
+  trap 'kill $xvfb' EXIT
+  sleep 2
+fi
+pvpython "$here/plot_results.py" "$out/3d" "$out/2d"
