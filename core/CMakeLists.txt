@@ -6,8 +6,10 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_library(mps_core
+  binary_record.cpp
   case_reader.cpp
   catalogue.cpp
+  checkpoint.cpp
   collision_model.cpp
   free_surface.cpp
   json_fields.cpp
@@ -23,9 +25,11 @@ add_library(mps_core
   presets.cpp
   probes.cpp
   reference_values.cpp
+  run_limits.cpp
   lattice_scene.cpp
   scene_builder.cpp
   simulation.cpp
+  simulation_state.cpp
   viscous_laplacian.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

@@ -16,18 +16,52 @@ namespace {
 
 constexpr double kHuge = std::numeric_limits<double>::max();
 
-nlohmann::json load_json(const std::string& path) {
+// Hostile input: a case file is small text. Bigger files, deeper nesting (the JSON printer
+// recurses) and bytes that are not printable are refused with the place, not parsed.
+constexpr std::size_t kMaxCaseBytes = 16u << 20;
+constexpr int kMaxNesting = 64;
+
+// Parser messages quote the bytes read; a binary file must not put them raw on the terminal.
+std::string printable(const std::string& text) {
+  std::string out = text;
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json parse_case_text(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxCaseBytes) {
+    throw InputError(source + ": " + std::to_string(text.size()) + " bytes, more than a case file may hold (" +
+                     std::to_string(kMaxCaseBytes) + ")");
+  }
+  const auto limit_depth = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    if (depth > kMaxNesting && (event == nlohmann::json::parse_event_t::object_start ||
+                                event == nlohmann::json::parse_event_t::array_start)) {
+      throw InputError(source + ": nested deeper than " + std::to_string(kMaxNesting) +
+                       " levels (not a case file)");
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, limit_depth);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source + ": not valid JSON at byte " + std::to_string(e.byte) + " (" +
+                     printable(std::string(e.what()).substr(0, 120)) + ")");
+  }
+}
+
+nlohmann::json load_case_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the case file (missing or unreadable)");
   std::stringstream text;
   text << in.rdbuf();
-  try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": not valid JSON at byte " + std::to_string(e.byte) + " (" +
-                     std::string(e.what()).substr(0, 120) + ")");
-  }
+  return parse_case_text(text.str(), path);
 }
+
+namespace {
 
 std::vector<std::string> split_path(const std::string& dotted) {
   std::vector<std::string> parts;
@@ -221,10 +255,36 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   solver.finish();
 }
 
+// Step and frame counts must fit the counters (and a frame list in memory): a dt of 1e-300 is
+// a mistake in the case, not hours of computing.
+void check_time_counts(const JsonFields& time, const TimeSpec& t) {
+  constexpr double kMaxSteps = 1e12;
+  constexpr double kMaxFrames = 1e6;
+  if (t.end / t.dt > kMaxSteps) {
+    time.fail("dt", "gives " + std::to_string(t.end / t.dt) + " steps to time.end, more than 1e12");
+  }
+  if (t.end / t.output_interval > kMaxFrames) {
+    time.fail("output_interval", "gives " + std::to_string(t.end / t.output_interval) +
+                                     " frames to time.end, more than 1e6");
+  }
+}
+
+// How the run protects itself: checkpoints (mps run --resume) and the size it may reach.
+void read_run_control(JsonFields& root, CaseSpec& spec) {
+  auto checkpoint = root.object("checkpoint");
+  spec.checkpoint.every_steps = checkpoint.integer("every_steps", 0, 0, 1000000000);
+  spec.checkpoint.every_minutes = checkpoint.number("every_minutes", spec.checkpoint.every_minutes, 0.0, 1e6);
+  checkpoint.finish();
+  auto limits = root.object("limits");
+  spec.limits.max_particles = limits.number("max_particles", spec.limits.max_particles, 1.0, 1e12);
+  spec.limits.max_memory_mb = limits.number("max_memory_mb", spec.limits.max_memory_mb, 0.0, 1e9);
+  limits.finish();
+}
+
 }  // namespace
 
 nlohmann::json resolve_case_json(const CaseRequest& request) {
-  nlohmann::json root = load_json(request.path);
+  nlohmann::json root = load_case_json(request.path);
   if (!root.is_object()) throw InputError(request.path + ": the case must be a JSON object");
   std::string preset = request.preset;
   if (preset.empty() && root.contains("preset") && root["preset"].is_string()) preset = root["preset"];
@@ -263,6 +323,7 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
   spec.time.end = time.required_number("end", 0.0, 1e6, true);
   spec.time.output_interval = time.number("output_interval", spec.time.end / 10.0, 0.0, kHuge, true);
   spec.time.probe_interval = time.number("probe_interval", 0.0, 0.0, kHuge);
+  check_time_counts(time, spec.time);
   time.finish();
 
   read_geometry(root.object("geometry"), spec, source);
@@ -283,6 +344,7 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
     p.finish();
     spec.probes.push_back(probe);
   }
+  read_run_control(root, spec);
   root.finish();
   return spec;
 }

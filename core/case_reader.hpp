@@ -16,6 +16,10 @@ struct CaseRequest {
   std::vector<std::string> overrides;  // "dotted.key=value"
 };
 
+// The case file's JSON, refused (InputError) when oversized, too deeply nested or not JSON.
+nlohmann::json load_case_json(const std::string& path);
+// The same for bytes already in memory (the fuzz target); `source` names them in messages.
+nlohmann::json parse_case_text(const std::string& text, const std::string& source);
 // The case as JSON after the preset and overrides: what was run, for the record.
 nlohmann::json resolve_case_json(const CaseRequest& request);
 CaseSpec parse_case(const nlohmann::json& document, const std::string& source);

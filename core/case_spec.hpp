@@ -119,6 +119,18 @@ struct TimeSpec {
   double probe_interval = 0.0;  // 0: every step
 };
 
+// When `mps run` writes a checkpoint (besides on SIGINT / SIGTERM); 0 turns a rule off.
+struct CheckpointSpec {
+  long every_steps = 0;
+  double every_minutes = 10.0;  // an hour-long run loses at most ten minutes to a crash
+};
+
+// A case above these is refused before its particles are built (run_limits.hpp).
+struct LimitsSpec {
+  double max_particles = 50e6;
+  double max_memory_mb = 0.0;  // 0: 80 % of the machine's memory
+};
+
 struct CaseSpec {
   std::string name;
   int dimension = 2;
@@ -139,6 +151,8 @@ struct CaseSpec {
   bool has_domain = false;
   Vec3 domain_min = Vec3::Zero();
   Vec3 domain_max = Vec3::Zero();
+  CheckpointSpec checkpoint;
+  LimitsSpec limits;
 };
 
 }  // namespace mps

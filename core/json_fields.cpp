@@ -74,7 +74,9 @@ int JsonFields::integer(const std::string& key, int fallback, int min, int max) 
   if (!has(key)) return fallback;
   const auto& v = value(key);
   if (!v.is_number_integer()) fail(key, shown(v) + " is not an integer");
-  const long long x = v.get<long long>();
+  // An unsigned value above LLONG_MAX would wrap to a negative long long.
+  const bool huge = v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(max);
+  const long long x = huge ? max + 1LL : v.get<long long>();
   if (x < min || x > max) {
     fail(key, shown(v) + " is out of range (allowed " + std::to_string(min) + " to " + std::to_string(max) + ")");
   }

@@ -27,6 +27,8 @@ class PhaseTimer {
 
   void add(const std::string& phase, double seconds) { seconds_[phase] += seconds; }
   const std::map<std::string, double>& seconds() const { return seconds_; }
+  // A resumed run goes on counting from its checkpoint's totals.
+  void restore(std::map<std::string, double> seconds) { seconds_ = std::move(seconds); }
 
  private:
   std::map<std::string, double> seconds_;

@@ -4,7 +4,9 @@
 // numbers through either.
 #pragma once
 #include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "case_spec.hpp"
@@ -27,6 +29,18 @@ struct RunStatistics {
   double mean_solver_iterations() const {
     return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
   }
+};
+
+// Everything of a run that the next step reads, for checkpoints (core/checkpoint.hpp): a run
+// restored from it repeats the uninterrupted run bit for bit (same build, same thread count).
+// The rest (neighbour lists, lambda, the pressure matrix, scratch) is rebuilt by every step; the
+// pressure is kept because it is the warm start of the next solve.
+struct SimulationState {
+  Particles particles;
+  RunStatistics statistics;
+  std::map<std::string, double> phase_seconds;  // so that summary.json counts the whole run
+  // Per catalogue category, the fields its model carries from step to step (carried_fields.hpp).
+  std::map<std::string, std::vector<std::vector<double>>> model_fields;
 };
 
 class Simulation {
@@ -57,6 +71,11 @@ class Simulation {
   // 0, output_interval, 2 output_interval, ... up to and including the end time.
   std::vector<double> output_times() const;
   long steps_to_reach(double t) const;
+
+  // A copy of the state (simulation_state.cpp); restore() takes one of the same case, built the
+  // same way (particle count and dimension are checked: InputError otherwise).
+  SimulationState state() const;
+  void restore(const SimulationState& state);
 
  private:
   void compute_number_density();

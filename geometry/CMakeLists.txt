@@ -8,9 +8,11 @@ add_library(mps_geometry
   build_scene.cpp
   gmsh_session.cpp
   gmsh_surface_mesher.cpp
+  mesh_file_check.cpp
   outline_prism.cpp
   particle_layers.cpp
   shape_file_reader.cpp
+  shape_bounds.cpp
   shape_loader.cpp
   shape_placement.cpp
   solid_shape.cpp)

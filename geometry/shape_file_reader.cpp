@@ -9,6 +9,7 @@
 
 #include "errors.hpp"
 #include "gmsh_surface_mesher.hpp"
+#include "mesh_file_check.hpp"
 
 namespace mps::geometry {
 
@@ -25,6 +26,7 @@ std::string lower_extension(const std::string& path) {
 TriangleSoup read_with_cgal(const std::string& path) {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> faces;
+  check_mesh_file_header(path);  // counts CGAL would trust (allocate) before reading
   if (!CGAL::IO::read_polygon_soup(path, points, faces, CGAL::parameters::verbose(false)) || faces.empty()) {
     throw InputError(path + ": not a readable " + lower_extension(path).substr(1) + " surface (no faces read)");
   }
@@ -32,6 +34,7 @@ TriangleSoup read_with_cgal(const std::string& path) {
   soup.faces = std::move(faces);
   soup.points.reserve(points.size());
   for (const auto& p : points) soup.points.emplace_back(p.x(), p.y(), p.z());
+  check_triangle_soup(soup, path);
   return soup;
 }
 

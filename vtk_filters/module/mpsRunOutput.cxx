@@ -3,8 +3,15 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -28,17 +35,65 @@ mpsRunOutput::mpsRunOutput(const std::string& directory, const std::vector<std::
   if (ec || !fs::is_directory(this->Folder)) {
     throw std::runtime_error("cannot create the output folder " + this->Folder + ": " + ec.message());
   }
+  this->RemoveFramesBut({});
+  this->OpenProbes(true);
+  std::string header = "time";
+  for (const auto& c : probe_columns) header += "," + c;
+  this->AppendProbes(header + "\n");
+}
+
+mpsRunOutput::mpsRunOutput(const std::string& directory, const Position& resume)
+    : Folder(directory), Frames(resume.frames) {
+  std::error_code ec;
+  for (const auto& [time, file] : this->Frames) {
+    if (!fs::is_regular_file(fs::path(this->Folder) / file)) {
+      throw std::runtime_error("cannot resume in " + this->Folder + ": its frame " + file + " is missing");
+    }
+  }
+  // Frames written after the checkpoint belong to the part of the run that is done again.
+  this->RemoveFramesBut(this->Frames);
+  const fs::path probes = fs::path(this->Folder) / "probes.csv";
+  const auto size = fs::file_size(probes, ec);
+  if (ec || size < resume.probe_bytes) {
+    throw std::runtime_error("cannot resume in " + this->Folder + ": probes.csv is missing or shorter than at the checkpoint");
+  }
+  fs::resize_file(probes, resume.probe_bytes, ec);
+  if (ec) throw std::runtime_error("cannot write " + probes.string() + ": " + ec.message());
+  this->OpenProbes(false);
+  this->ProbeBytes = resume.probe_bytes;
+  this->WriteIndex();
+}
+
+void mpsRunOutput::RemoveFramesBut(const FrameList& kept) const {
+  std::error_code ec;
   for (const auto& entry : fs::directory_iterator(this->Folder)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("particles_", 0) == 0 && entry.path().extension() == ".vtp") fs::remove(entry.path(), ec);
+    const bool frame = name.rfind("particles_", 0) == 0 && entry.path().extension() == ".vtp";
+    const bool keep = std::any_of(kept.begin(), kept.end(), [&](const auto& f) { return f.second == name; });
+    if (frame && !keep) fs::remove(entry.path(), ec);
   }
+}
+
+mpsRunOutput::~mpsRunOutput() {
+  if (this->ProbesFile >= 0) ::close(this->ProbesFile);
+}
+
+void mpsRunOutput::OpenProbes(bool truncate) {
   const fs::path probes = fs::path(this->Folder) / "probes.csv";
-  this->Probes.open(probes, std::ios::trunc);
-  if (!this->Probes) throw std::runtime_error("cannot write " + probes.string());
-  this->Probes << "time";
-  for (const auto& c : probe_columns) this->Probes << "," << c;
-  this->Probes << "\n";
-  this->Probes.flush();
+  this->ProbesFile = ::open(probes.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644);
+  if (this->ProbesFile < 0) throw std::runtime_error("cannot write " + probes.string() + ": " + std::strerror(errno));
+}
+
+// One write() per row: a killed run leaves whole rows only (a row that did not fit a full disk
+// stops the run, and a resume cuts the file back to its checkpoint anyway).
+void mpsRunOutput::AppendProbes(const std::string& text) {
+  const ssize_t done = ::write(this->ProbesFile, text.data(), text.size());
+  if (done != static_cast<ssize_t>(text.size())) {
+    const std::string why = done < 0 ? std::strerror(errno) : "short write";
+    if (done > 0) (void)::ftruncate(this->ProbesFile, static_cast<off_t>(this->ProbeBytes));
+    throw std::runtime_error("cannot write " + this->Folder + "/probes.csv: " + why + " (disk full?)");
+  }
+  this->ProbeBytes += text.size();
 }
 
 void mpsRunOutput::WriteFrame(const mps::Particles& particles, double time) {
@@ -69,14 +124,11 @@ void mpsRunOutput::WriteIndex() const {
 }
 
 void mpsRunOutput::WriteProbes(double time, const std::vector<double>& values) {
-  // One whole line per write, flushed: after a kill the file ends at a complete row.
   std::ostringstream line;
   line << std::setprecision(17) << time;
   for (double v : values) line << "," << v;
   line << "\n";
-  this->Probes << line.str();
-  this->Probes.flush();
-  if (!this->Probes) throw std::runtime_error("cannot write " + this->Folder + "/probes.csv (disk full?)");
+  this->AppendProbes(line.str());
 }
 
 void mpsRunOutput::WriteText(const std::string& name, const std::string& content) const {

@@ -8,6 +8,7 @@
 namespace {
 constexpr const char* kUsage =
     "usage: mps run CASE.json [--out DIR] [--preset NAME] [--set dotted.key=value ...] [--quiet]\n"
+    "       mps run --resume DIR [--quiet]\n"
     "       mps list [--json]\n"
     "       mps particles GEOMETRY --l0 X --layers W,D --out FILE.vtp [--scale S] [--repair]\n";
 }

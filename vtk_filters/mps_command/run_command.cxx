@@ -1,16 +1,28 @@
 // mps run: read and check the case (nothing is written before it passed), then
-// step the simulation, writing frames at the output times and probes as asked.
+// step the simulation, writing frames at the output times and probes as asked,
+// and checkpoints as the case asks and when SIGINT / SIGTERM ask it to stop.
+// mps run --resume DIR continues such a run from its last checkpoint.
+#include <omp.h>
+
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <fstream>
+#include <optional>
 
 #include "case_reader.hpp"
 #include "commands.h"
 #include "errors.hpp"
 #include "mpsRunOutput.h"
+#include "probe_sampler.h"
 #include "progress_line.h"
+#include "run_checkpoints.h"
+#include "run_limits.hpp"
 #include "run_summary.h"
+#include "stop_signal.h"
 #include "build_scene.hpp"
+#include "shape_bounds.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -18,6 +30,7 @@ namespace {
 struct RunArguments {
   mps::CaseRequest request;
   std::string out;
+  std::string resume;  // the run folder to continue
   bool quiet = false;
 };
 
@@ -37,13 +50,23 @@ RunArguments parse_arguments(const std::vector<std::string>& args) {
       a.request.overrides.push_back(value());
     } else if (arg == "--quiet") {
       a.quiet = true;
+    } else if (arg == "--resume") {
+      a.resume = value();
     } else if (!arg.empty() && arg[0] == '-') {
-      throw mps::InputError("mps run: unknown option '" + arg + "' (valid: --out, --preset, --set, --quiet)");
+      throw mps::InputError("mps run: unknown option '" + arg +
+                            "' (valid: --out, --preset, --set, --quiet, --resume)");
     } else if (a.request.path.empty()) {
       a.request.path = arg;
     } else {
       throw mps::InputError("mps run: a second case file '" + arg + "' (give one case)");
     }
+  }
+  if (!a.resume.empty()) {
+    // The folder's case.json is the case as run: a change to it would break the repetition.
+    if (!a.request.path.empty() || !a.request.preset.empty() || !a.request.overrides.empty() || !a.out.empty()) {
+      throw mps::InputError("mps run --resume DIR: takes the run folder only (no case, --out, --preset or --set)");
+    }
+    return a;
   }
   if (a.request.path.empty()) throw mps::InputError("mps run: no case file given (mps run CASE.json)");
   return a;
@@ -53,23 +76,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Probes are sampled at step 0 and then every probe_interval (every step when 0).
-class ProbeSampler {
- public:
-  ProbeSampler(const mps::Simulation& sim, mpsRunOutput& output) : sim_(sim), output_(output) {}
-  void sample_if_due() {
-    const double interval = sim_.spec().time.probe_interval;
-    const long step = sim_.steps();
-    if (interval > 0.0 && step > 0 && step < next_step_) return;
-    output_.WriteProbes(sim_.time(), sim_.probes().read(sim_.particles()));
-    if (interval > 0.0) next_step_ = sim_.steps_to_reach(static_cast<double>(++samples_) * interval);
-  }
-
- private:
-  const mps::Simulation& sim_;
-  mpsRunOutput& output_;
-  long next_step_ = 0;
-  long samples_ = 0;
+// Thrown from the step callback once the checkpoint asked by a signal is written.
+struct RunInterrupted {
+  int signal_number;
 };
 
 }  // namespace
@@ -78,14 +87,26 @@ int mps_run(const std::vector<std::string>& args) {
   RunArguments arguments;
   std::unique_ptr<mps::Simulation> simulation;
   nlohmann::json resolved;
+  std::optional<ResumePoint> resume;
+  std::string case_path;
   try {
     arguments = parse_arguments(args);
-    resolved = mps::resolve_case_json(arguments.request);
-    const mps::CaseSpec spec = mps::parse_case(resolved, arguments.request.path);
+    if (!arguments.resume.empty()) {
+      resume = read_resume_point(arguments.resume);
+      arguments.out = arguments.resume;
+      case_path = resume->record.case_path;
+      resolved = mps::load_case_json(arguments.resume + "/case.json");
+    } else {
+      case_path = arguments.request.path;
+      resolved = mps::resolve_case_json(arguments.request);
+    }
+    const mps::CaseSpec spec = mps::parse_case(resolved, case_path);
+    mps::check_run_limits(spec, mps::geometry::shape_bounds(spec));  // before a particle is built
     // geometry/ builds boxes and mesh shapes alike; its warnings (repairs, overlaps) go to stderr.
     mps::geometry::Scene scene = mps::geometry::build_scene(spec);
     for (const auto& w : scene.warnings) std::cerr << "mps: warning: " << w << "\n";
     simulation = std::make_unique<mps::Simulation>(spec, std::move(scene.particles));
+    if (resume) simulation->restore(resume->state);
   } catch (const mps::InputError& e) {
     std::cerr << "mps: " << e.what() << "\n";
     return 2;
@@ -94,41 +115,81 @@ int mps_run(const std::vector<std::string>& args) {
   if (arguments.out.empty()) {
     arguments.out = "out/" + sim.spec().name + (arguments.request.preset.empty() ? "" : "-" + arguments.request.preset);
   }
+  const int threads = omp_get_max_threads();
+  if (resume && resume->record.threads != threads) {
+    std::cerr << "mps: warning: the run used " << resume->record.threads << " threads, this one " << threads
+              << ": the results will not repeat the uninterrupted run bit for bit\n";
+  }
   const auto start = std::chrono::steady_clock::now();
-  double output_s = 0.0;
+  const double wall_before = resume ? resume->record.wall_time_s : 0.0;
+  double output_s = resume ? resume->record.output_s : 0.0;
   std::string status = "completed";
   int code = 0;
   try {
-    mpsRunOutput output(arguments.out, sim.probes().columns());
-    output.WriteText("case.json", resolved.dump(2) + "\n");
-    ProbeSampler probes(sim, output);
+    std::unique_ptr<mpsRunOutput> output;
+    if (resume) {
+      output = std::make_unique<mpsRunOutput>(arguments.out, resume->record.output);
+    } else {
+      output = std::make_unique<mpsRunOutput>(arguments.out, sim.probes().columns());
+      output->WriteText("case.json", resolved.dump(2) + "\n");
+      std::remove(checkpoint_path(arguments.out).c_str());  // an earlier run's, not this one's
+    }
+    ProbeSampler probes(sim, *output, resume ? resume->record.sampler : ProbeSampler::Position{});
+    CheckpointSchedule schedule(sim.spec().checkpoint, sim.steps());
+    const auto checkpoint = [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      write_run_checkpoint(arguments.out, sim,
+                           {case_path, output->CurrentPosition(), probes.position(),
+                            wall_before + seconds_since(start), output_s, threads});
+      schedule.written(sim.steps());
+      output_s += seconds_since(t0);
+    };
+    install_stop_signal_handlers();
     ProgressLine progress(!arguments.quiet);
     const double end = sim.spec().time.end;
+    const std::vector<double> times = sim.output_times();
     try {
-      for (double t : sim.output_times()) {
+      for (std::size_t k = output->FrameCount(); k < times.size(); ++k) {
+        const double t = times[k];
         sim.advance_to(t, [&] {
           const auto t0 = std::chrono::steady_clock::now();
           probes.sample_if_due();
           output_s += seconds_since(t0);
           const auto& st = sim.statistics();
           progress.update(sim.time(), end, st.steps, st.courant, st.solver_iterations_last);
+          if (const int signal_number = stop_signal_received()) {
+            checkpoint();
+            throw RunInterrupted{signal_number};
+          }
+          if (schedule.due(st.steps)) checkpoint();
         });
         const auto t0 = std::chrono::steady_clock::now();
         if (sim.steps() == 0) probes.sample_if_due();
-        output.WriteFrame(sim.particles(), t);
+        output->WriteFrame(sim.particles(), t);
         output_s += seconds_since(t0);
       }
     } catch (const mps::SimulationFailure& e) {
       status = std::string("stopped: ") + e.what();
       code = 1;
+    } catch (const RunInterrupted& stop) {
+      status = std::string("interrupted by ") + stop_signal_name(stop.signal_number) + " at step " +
+               std::to_string(sim.steps()) + "; checkpoint written (mps run --resume " + arguments.out + ")";
+      code = 128 + stop.signal_number;
     }
     progress.finish();
-    output.WriteText("summary.json", run_summary(sim, status, seconds_since(start), output_s).dump(2) + "\n");
+    output->WriteText("summary.json",
+                      run_summary(sim, status, wall_before + seconds_since(start), output_s).dump(2) + "\n");
+    if (code == 0) std::remove(checkpoint_path(arguments.out).c_str());  // nothing is left to resume
   } catch (const std::runtime_error& e) {
-    std::cerr << "mps: " << e.what() << "\n";
+    const bool kept = std::ifstream(checkpoint_path(arguments.out)).good();
+    std::cerr << "mps: " << e.what()
+              << (kept ? "; the last checkpoint is kept (mps run --resume " + arguments.out + ")" : std::string())
+              << "\n";
     return 1;
   }
-  if (code != 0) {
+  if (code > 128) {
+    std::cerr << "mps: " << status << "\n";
+  } else if (code != 0) {
     std::cerr << "mps: " << status << " (the last good frame is kept in " << arguments.out << ")\n";
   } else if (!arguments.quiet) {
     std::cerr << "mps: completed " << sim.steps() << " steps; results in " << arguments.out << "\n";
