@@ -13,7 +13,13 @@ add_library(mps_core
   collision_model.cpp
   free_surface.cpp
   json_fields.cpp
+  eddy_viscosity_stress.cpp
+  kernel_cubic_spline.cpp
+  kernel_gaussian.cpp
   kernel_koshizuka.cpp
+  kernel_lee.cpp
+  kernel_profile.cpp
+  kernel_shakibaeinia.cpp
   lambda_model.cpp
   linear_solver_cholmod.cpp
   linear_solver_iterative.cpp
@@ -21,6 +27,9 @@ add_library(mps_core
   particles.cpp
   poisson_pressure.cpp
   poisson_source.cpp
+  poisson_source_divergence.cpp
+  poisson_source_highorder.cpp
+  pressure_eos.cpp
   pressure_gradient.cpp
   presets.cpp
   probes.cpp
@@ -29,6 +38,9 @@ add_library(mps_core
   lattice_scene.cpp
   scene_builder.cpp
   simulation.cpp
+  turbulence_k_epsilon.cpp
+  turbulence_sps_les.cpp
+  velocity_operators.cpp
   simulation_state.cpp
   viscous_laplacian.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -1,6 +1,7 @@
 #include "case_reader.hpp"
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -99,6 +100,10 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
       node = &(*node)[std::stoul(part)];
     } else if (node->is_object()) {
       if (!last && !node->contains(part)) (*node)[part] = nlohmann::json::object();
+      if (last && value.is_null()) {  // key=null removes the key, as in a merge patch (presets)
+        node->erase(part);
+        return;
+      }
       node = &(*node)[part];
     } else {
       throw InputError("--set " + dotted + ": '" + part + "' is inside a value that is not an object");
@@ -225,6 +230,29 @@ void read_geometry(JsonFields geometry, CaseSpec& spec, const std::string& case_
   geometry.finish();
 }
 
+// Settings that only some pressure formulations use: setting one for another formulation
+// is a mistake in the case (a linear-solver tolerance for the explicit eos, say), not a no-op.
+struct PressureOnlyOption {
+  const char* key;
+  std::vector<std::string> used_by;
+};
+
+void refuse_options_the_pressure_ignores(const JsonFields& solver, const std::string& pressure) {
+  static const std::vector<std::string> poisson = {"pnd", "pnd_highorder", "divergence", "mixed"};
+  static const std::vector<PressureOnlyOption> options = {{"linear_solver", poisson},
+                                                          {"compressibility", poisson},
+                                                          {"relaxation", {"pnd"}},
+                                                          {"gamma", {"divergence", "mixed"}},
+                                                          {"sound_speed", {"eos"}}};
+  for (const auto& option : options) {
+    if (!solver.has(option.key)) continue;
+    if (std::find(option.used_by.begin(), option.used_by.end(), pressure) != option.used_by.end()) continue;
+    std::string users;
+    for (const auto& u : option.used_by) users += (users.empty() ? "" : ", ") + u;
+    solver.fail(option.key, "is set, but pressure '" + pressure + "' does not use it (only " + users + " do)");
+  }
+}
+
 void read_solver(JsonFields solver, SolverSpec& s) {
   s.kernel = solver.name("kernel", s.kernel, catalogue_names("kernel"));
   s.gradient = solver.name("gradient", s.gradient, catalogue_names("gradient"));
@@ -239,6 +267,11 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   s.beta = solver.number("beta", s.beta, 0.0, 1.0, true);
   s.relaxation = solver.number("relaxation", s.relaxation, 0.0, 1.0, true);
   s.compressibility = solver.number("compressibility", s.compressibility, 0.0, 1e-3);
+  refuse_options_the_pressure_ignores(solver, s.pressure);
+  s.gamma = solver.number("gamma", s.gamma, 0.0, 1.0);
+  // Eq. 28 weighs the divergence by 1 - gamma: gamma = 1 would leave the density term alone.
+  if (s.pressure == "mixed" && s.gamma >= 1.0) solver.fail("gamma", "must be below 1 for pressure 'mixed' (eq. 28 weighs div u* by 1 - gamma)");
+  s.sound_speed = solver.number("sound_speed", s.sound_speed, 0.0, 1e5, true);
   auto radii = solver.object("radii");
   s.radii.number_density = radii.number("number_density", s.radii.number_density, 1.0, 8.0, true);
   s.radii.gradient = radii.number("gradient", s.radii.gradient, 1.0, 8.0, true);

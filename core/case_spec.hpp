@@ -102,6 +102,10 @@ struct SolverSpec {
   // 2D tank (l0 = 0.02 m, dt = 2 ms) blow up within 1.5 s, gamma = 0.2 ([mps.c]) keeps it still.
   double relaxation = 0.2;
   double compressibility = 0.45e-9;  // alpha [1/Pa], water's; keeps clusters without a free surface solvable
+  // gamma of the number-density term of the divergence sources (eqs. 27-28; 0.01-0.05 in Lee 2011).
+  double gamma = 0.01;
+  // c0 [m/s] of the equation of state (eq. 29); 10 sqrt(g H) of a 0.6 m column is 24 m/s.
+  double sound_speed = 20.0;
   RadiiSpec radii;
   LinearSolverSpec linear_solver;
 };

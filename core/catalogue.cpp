@@ -1,16 +1,33 @@
 #include "catalogue.hpp"
 
+#include <cmath>
 #include <functional>
 
 #include "errors.hpp"
+#include "kernel_cubic_spline.hpp"
+#include "kernel_gaussian.hpp"
 #include "kernel_koshizuka.hpp"
+#include "kernel_lee.hpp"
+#include "kernel_shakibaeinia.hpp"
 #include "linear_solver_cholmod.hpp"
 #include "linear_solver_iterative.hpp"
 #include "poisson_pressure.hpp"
+#include "poisson_source_divergence.hpp"
+#include "poisson_source_highorder.hpp"
+#include "pressure_eos.hpp"
+#include "turbulence_k_epsilon.hpp"
+#include "turbulence_sps_les.hpp"
 
 namespace mps {
 
 namespace {
+
+// What a model's factory may use: the solver's settings and the case's scale and dimension.
+struct ModelContext {
+  const SolverSpec& spec;
+  double l0;
+  int dimension;
+};
 
 // One registry per category: name, equation, and how to make it from the solver's spec.
 template <typename T>
@@ -18,14 +35,14 @@ struct Registry {
   struct Entry {
     std::string name;
     std::string description;
-    std::function<std::unique_ptr<T>(const SolverSpec&)> create;
+    std::function<std::unique_ptr<T>(const ModelContext&)> create;
   };
   std::string category;
   std::vector<Entry> entries;
 
-  std::unique_ptr<T> make(const SolverSpec& spec, const std::string& name) const {
+  std::unique_ptr<T> make(const ModelContext& context, const std::string& name) const {
     for (const auto& e : entries) {
-      if (e.name == name) return e.create(spec);
+      if (e.name == name) return e.create(context);
     }
     throw InputError("solver." + category + ": unknown name '" + name + "'");
   }
@@ -39,9 +56,18 @@ struct Registry {
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSpec& s);
 
 const Registry<Kernel>& kernels() {
-  static const Registry<Kernel> r{"kernel",
-                                  {{"koshizuka", "eq. 3, Koshizuka & Oka 1996: w = re/r - 1",
-                                    [](const SolverSpec&) { return std::make_unique<KernelKoshizuka>(); }}}};
+  static const Registry<Kernel> r{
+      "kernel",
+      {{"koshizuka", "eq. 3, Koshizuka & Oka 1996: w = re/r - 1",
+        [](const ModelContext&) { return std::make_unique<KernelKoshizuka>(); }},
+       {"gaussian", "eq. 4, Belytschko et al. 1996: (exp(-4 r^2/re^2) - exp(-4)) / (1 - exp(-4))",
+        [](const ModelContext&) { return std::make_unique<KernelGaussian>(); }},
+       {"lee", "eq. 5, Lee et al. 2011: (1 - r/re)^3 (1 + r/re)^3",
+        [](const ModelContext&) { return std::make_unique<KernelLee>(); }},
+       {"shakibaeinia", "eq. 6, Shakibaeinia & Jin 2010: (1 - r/re)^3",
+        [](const ModelContext&) { return std::make_unique<KernelShakibaeinia>(); }},
+       {"cubic_spline", "eq. 7, Shao & Lo 2003: cubic B-spline with h = re/2",
+        [](const ModelContext& c) { return std::make_unique<KernelCubicSpline>(c.dimension); }}}};
   return r;
 }
 
@@ -49,11 +75,15 @@ const Registry<PressureGradient>& gradients() {
   static const Registry<PressureGradient> r{
       "gradient",
       {{"standard", "eq. 12: (d/n0) sum (p_j - p_i) r_ij w / r^2",
-        [](const SolverSpec&) { return std::make_unique<GradientStandard>(); }},
+        [](const ModelContext&) { return std::make_unique<GradientStandard>(); }},
        {"pmin", "eq. 16, Koshizuka et al. 1998: p_j - min p, purely repulsive",
-        [](const SolverSpec&) { return std::make_unique<GradientPmin>(); }},
+        [](const ModelContext&) { return std::make_unique<GradientPmin>(); }},
+       {"repulsive_sum", "eq. 17, Lee et al. 2011: p_j + p_i, every pair repels",
+        [](const ModelContext&) { return std::make_unique<GradientRepulsiveSum>(); }},
        {"sanchez_mondragon", "eq. 18, Sanchez-Mondragon 2016: eq. 16 plus the least-pressure partner's term",
-        [](const SolverSpec&) { return std::make_unique<GradientSanchezMondragon>(); }}}};
+        [](const ModelContext&) { return std::make_unique<GradientSanchezMondragon>(); }},
+       {"khayyer_gotoh", "eq. 19, Khayyer & Gotoh 2008 (CMPS): (p_i + p_j) - (pmin_i + pmin_j), momentum-conserving",
+        [](const ModelContext&) { return std::make_unique<GradientKhayyerGotoh>(); }}}};
   return r;
 }
 
@@ -61,22 +91,46 @@ const Registry<ViscousLaplacian>& laplacians() {
   static const Registry<ViscousLaplacian> r{
       "laplacian",
       {{"standard", "eq. 14: (2d/(lambda n0)) sum (phi_j - phi_i) w",
-        [](const SolverSpec&) { return std::make_unique<LaplacianStandard>(); }}}};
+        [](const ModelContext&) { return std::make_unique<LaplacianStandard>(); }},
+       {"khayyer_gotoh", "eq. 20, Khayyer & Gotoh 2010/2012: (1/n0) sum phi_ij (w'' + (d-3) w'/r), lattice-calibrated",
+        [](const ModelContext&) { return std::make_unique<LaplacianKhayyerGotoh>(); }},
+       {"xu_jin", "eq. 21, Xu & Jin 2016: (d/n0) sum (phi_ij/r^2)((d+2) w + r w'), lattice-calibrated",
+        [](const ModelContext&) { return std::make_unique<LaplacianXuJin>(); }}}};
   return r;
+}
+
+// The Poisson family: eq. 14's matrix with one of the sources of eqs. 25-28.
+std::unique_ptr<PressureFormulation> make_poisson(const SolverSpec& s, std::unique_ptr<PoissonSource> source,
+                                                  bool at_predicted_positions) {
+  PoissonOptions options;
+  options.at_predicted_positions = at_predicted_positions;
+  options.warm_start = s.linear_solver.warm_start;
+  options.compressibility = s.compressibility;
+  return std::make_unique<PoissonPressure>(std::move(source), make_linear_solver(s.linear_solver), options);
 }
 
 const Registry<PressureFormulation>& pressures() {
   static const Registry<PressureFormulation> r{
       "pressure",
       {{"pnd", "eq. 25: Poisson equation with the number-density source, solved at r*",
-        [](const SolverSpec& s) {
-          PoissonOptions options;
-          options.at_predicted_positions = true;
-          options.warm_start = s.linear_solver.warm_start;
-          options.compressibility = s.compressibility;
-          return std::make_unique<PoissonPressure>(std::make_unique<PoissonSourcePnd>(s.relaxation),
-                                                   make_linear_solver(s.linear_solver), options);
-        }}}};
+        [](const ModelContext& c) {
+          return make_poisson(c.spec, std::make_unique<PoissonSourcePnd>(c.spec.relaxation), true);
+        }},
+       {"pnd_highorder", "eq. 26, Khayyer & Gotoh 2009: source from Dn/Dt (higher-order source), at r*",
+        [](const ModelContext& c) {
+          return make_poisson(c.spec, std::make_unique<PoissonSourcePndHighOrder>(), true);
+        }},
+       {"divergence", "eq. 27, Tanaka & Masunaga 2010: (rho/dt) div u* - gamma (rho/dt^2)(n^k - n0)/n0, at r^n",
+        [](const ModelContext& c) {
+          return make_poisson(c.spec, std::make_unique<PoissonSourceDivergence>(1.0, c.spec.gamma), false);
+        }},
+       {"mixed", "eq. 28, Lee et al. 2011: (1 - gamma)(rho/dt) div u* - gamma (rho/dt^2)(n^k - n0)/n0, at r^n",
+        [](const ModelContext& c) {
+          return make_poisson(c.spec, std::make_unique<PoissonSourceDivergence>(1.0 - c.spec.gamma, c.spec.gamma),
+                              false);
+        }},
+       {"eos", "eq. 29, WC-MPS (Shakibaeinia & Jin 2010): Tait equation, gamma = 7, c0 = solver.sound_speed",
+        [](const ModelContext& c) { return std::make_unique<PressureEos>(c.spec.sound_speed); }}}};
   return r;
 }
 
@@ -84,9 +138,9 @@ const Registry<LambdaModel>& lambdas() {
   static const Registry<LambdaModel> r{
       "lambda",
       {{"standard", "eq. 15: lattice sum of the initial arrangement",
-        [](const SolverSpec&) { return std::make_unique<LambdaStandard>(); }},
+        [](const ModelContext&) { return std::make_unique<LambdaStandard>(); }},
        {"corrected", "eq. 30, Sanchez-Mondragon 2016: lambda reduced by the predicted relative velocity",
-        [](const SolverSpec&) { return std::make_unique<LambdaCorrected>(); }}}};
+        [](const ModelContext&) { return std::make_unique<LambdaCorrected>(); }}}};
   return r;
 }
 
@@ -94,14 +148,24 @@ const Registry<FreeSurfaceRule>& free_surfaces() {
   static const Registry<FreeSurfaceRule> r{
       "free_surface",
       {{"pnd_beta", "eq. 31: n* < beta n0 => p = 0",
-        [](const SolverSpec& s) { return std::make_unique<FreeSurfacePndBeta>(s.beta); }}}};
+        [](const ModelContext& c) { return std::make_unique<FreeSurfacePndBeta>(c.spec.beta); }}}};
   return r;
 }
 
-// Turbulence models arrive with the catalogue issue; laminar flow needs no object.
-struct NoTurbulence {};
-const Registry<NoTurbulence>& turbulences() {
-  static const Registry<NoTurbulence> r{"turbulence", {{"none", "laminar: no turbulence model", nullptr}}};
+// Laminar flow needs no object (null: the step adds nothing).
+const Registry<TurbulenceModel>& turbulences() {
+  static const Registry<TurbulenceModel> r{
+      "turbulence",
+      {{"none", "laminar: no turbulence model", [](const ModelContext&) { return std::unique_ptr<TurbulenceModel>(); }},
+       {"sps_les", "eqs. 35-37, sub-particle-scale LES: nu_t = (Cs l0)^2 |S|, Cs = 0.15",
+        [](const ModelContext& c) { return std::make_unique<TurbulenceSpsLes>(c.l0); }},
+       {"k_epsilon", "eqs. 38-41, standard k-epsilon (C_mu 0.09, sigma 1.0/1.3, C1 1.44, C2 1.92)",
+        [](const ModelContext& c) {
+          // Start at a 1% intensity of 1 m/s (k0 = 1.5e-4 m^2/s^2) with the mixing length l0:
+          // eps0 = C_mu^(3/4) k0^(3/2) / l0. The flow's own production takes over within a few steps.
+          const double k0 = 1.5e-4;
+          return std::make_unique<TurbulenceKEpsilon>(k0, std::pow(0.09, 0.75) * std::pow(k0, 1.5) / c.l0);
+        }}}};
   return r;
 }
 
@@ -109,10 +173,10 @@ const Registry<NoTurbulence>& turbulences() {
 const Registry<CollisionModel>& collisions() {
   static const Registry<CollisionModel> r{
       "collision",
-      {{"none", "no collision step", [](const SolverSpec&) { return std::unique_ptr<CollisionModel>(); }},
+      {{"none", "no collision step", [](const ModelContext&) { return std::unique_ptr<CollisionModel>(); }},
        {"koshizuka", "Koshizuka et al. 1998: inelastic pair collision closer than collision_distance l0",
-        [](const SolverSpec& s) {
-          return std::make_unique<CollisionKoshizuka>(s.collision_distance, s.restitution);
+        [](const ModelContext& c) {
+          return std::make_unique<CollisionKoshizuka>(c.spec.collision_distance * c.l0, c.spec.restitution);
         }}}};
   return r;
 }
@@ -121,17 +185,18 @@ const Registry<LinearSolver>& linear_solvers() {
   static const Registry<LinearSolver> r{
       "linear_solver",
       {{"cg", "Eigen conjugate gradient, Jacobi or incomplete-Cholesky preconditioned, warm-started",
-        [](const SolverSpec& s) {
-          const auto& ls = s.linear_solver;
+        [](const ModelContext& c) {
+          const auto& ls = c.spec.linear_solver;
           const Preconditioner pre = ls.preconditioner == "incomplete_cholesky" ? Preconditioner::incomplete_cholesky
                                                                                 : Preconditioner::jacobi;
           return std::make_unique<LinearSolverConjugateGradient>(ls.tolerance, ls.max_iterations, pre);
         }},
        {"cholmod", "SuiteSparse CHOLMOD supernodal Cholesky (direct)",
-        [](const SolverSpec&) { return std::make_unique<LinearSolverCholmod>(); }},
+        [](const ModelContext&) { return std::make_unique<LinearSolverCholmod>(); }},
        {"bicgstab", "Eigen BiCGSTAB, Jacobi preconditioned, warm-started",
-        [](const SolverSpec& s) {
-          return std::make_unique<LinearSolverBiCgStab>(s.linear_solver.tolerance, s.linear_solver.max_iterations);
+        [](const ModelContext& c) {
+          const auto& ls = c.spec.linear_solver;
+          return std::make_unique<LinearSolverBiCgStab>(ls.tolerance, ls.max_iterations);
         }}}};
   return r;
 }
@@ -139,7 +204,7 @@ const Registry<LinearSolver>& linear_solvers() {
 std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSpec& s) {
   SolverSpec spec;
   spec.linear_solver = s;
-  return linear_solvers().make(spec, s.name);
+  return linear_solvers().make(ModelContext{spec, 1.0, 2}, s.name);
 }
 
 }  // namespace
@@ -163,19 +228,21 @@ std::vector<std::string> catalogue_names(const std::string& category) {
   return {};
 }
 
-std::unique_ptr<Kernel> make_kernel(const std::string& name) { return kernels().make(SolverSpec{}, name); }
+std::unique_ptr<Kernel> make_kernel(const std::string& name, int dimension) {
+  return kernels().make(ModelContext{SolverSpec{}, 1.0, dimension}, name);
+}
 
-SolverModels make_models(const SolverSpec& spec, double l0) {
+SolverModels make_models(const SolverSpec& spec, double l0, int dimension) {
+  const ModelContext context{spec, l0, dimension};
   SolverModels models;
-  SolverSpec scaled = spec;
-  scaled.collision_distance = spec.collision_distance * l0;
-  models.collision = collisions().make(scaled, spec.collision);
-  models.kernel = kernels().make(spec, spec.kernel);
-  models.gradient = gradients().make(spec, spec.gradient);
-  models.laplacian = laplacians().make(spec, spec.laplacian);
-  models.pressure = pressures().make(spec, spec.pressure);
-  models.lambda = lambdas().make(spec, spec.lambda);
-  models.free_surface = free_surfaces().make(spec, spec.free_surface);
+  models.collision = collisions().make(context, spec.collision);
+  models.kernel = kernels().make(context, spec.kernel);
+  models.gradient = gradients().make(context, spec.gradient);
+  models.laplacian = laplacians().make(context, spec.laplacian);
+  models.pressure = pressures().make(context, spec.pressure);
+  models.lambda = lambdas().make(context, spec.lambda);
+  models.free_surface = free_surfaces().make(context, spec.free_surface);
+  models.turbulence = turbulences().make(context, spec.turbulence);
   return models;
 }
 

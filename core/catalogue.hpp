@@ -13,6 +13,7 @@
 #include "lambda_model.hpp"
 #include "pressure_formulation.hpp"
 #include "pressure_gradient.hpp"
+#include "turbulence_model.hpp"
 #include "viscous_laplacian.hpp"
 
 namespace mps {
@@ -38,10 +39,11 @@ struct SolverModels {
   std::unique_ptr<LambdaModel> lambda;
   std::unique_ptr<FreeSurfaceRule> free_surface;
   std::unique_ptr<CollisionModel> collision;  // null: none
+  std::unique_ptr<TurbulenceModel> turbulence;  // null: laminar
 };
 
 // Names must have been checked against catalogue_names() (the case reader does).
-SolverModels make_models(const SolverSpec& spec, double l0);
-std::unique_ptr<Kernel> make_kernel(const std::string& name);
+SolverModels make_models(const SolverSpec& spec, double l0, int dimension);
+std::unique_ptr<Kernel> make_kernel(const std::string& name, int dimension);
 
 }  // namespace mps

@@ -21,4 +21,10 @@ double KernelKoshizuka::derivative(double r, double re) const {
   return -re / (rc * rc);
 }
 
+double KernelKoshizuka::second_derivative(double r, double re) const {
+  if (r >= re) return 0.0;
+  const double rc = std::max(r, kMinimumDistanceFraction * re);
+  return 2.0 * re / (rc * rc * rc);
+}
+
 }  // namespace mps

@@ -8,6 +8,7 @@ class KernelKoshizuka final : public Kernel {
  public:
   double weight(double r, double re) const override;
   double derivative(double r, double re) const override;
+  double second_derivative(double r, double re) const override;
 };
 
 }  // namespace mps

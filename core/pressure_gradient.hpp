@@ -48,6 +48,24 @@ class GradientPmin final : public PairwisePressureGradient {
   double pair_pressure(double, double p_j, double pmin_i, double) const override { return p_j - pmin_i; }
 };
 
+// Eq. 17, Lee et al. (2011), also EMPS: f = P_j + P_i. Every pair repels when P >= 0 (the step
+// clips negative pressure); exact on linear fields of a full lattice, where sum_j r_ij w/r^2 = 0,
+// but not zero-order consistent next to a free surface.
+class GradientRepulsiveSum final : public PairwisePressureGradient {
+ protected:
+  double pair_pressure(double p_i, double p_j, double, double) const override { return p_j + p_i; }
+};
+
+// Eq. 19, Khayyer & Gotoh (2008), CMPS: f = (P_i + P_j) - (Pmin_i + Pmin_j), antisymmetric in
+// (i, j), so the pair forces cancel and momentum is conserved. It is not a gradient of linear
+// fields: on a full lattice P_i - Pmin_i is the same for all particles and the sum vanishes.
+class GradientKhayyerGotoh final : public PairwisePressureGradient {
+ protected:
+  double pair_pressure(double p_i, double p_j, double pmin_i, double pmin_j) const override {
+    return (p_i + p_j) - (pmin_i + pmin_j);
+  }
+};
+
 // Eq. 18, Sanchez-Mondragon (2016), read as in EQUATIONS.md: eq. 16 plus the term of the
 // least-pressure neighbour m, (P_i - Pmin_i) r_im w_im / r_im^2, that eq. 16 drops.
 // With one density rho the factor 2/(rho_i + rho_j) is 1/rho.

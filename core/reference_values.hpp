@@ -2,7 +2,10 @@
 // origin of a full square (2D) or cubic (3D) lattice of spacing l0. MPS uses the
 // lattice sums, not the integrals: at small re/l0 the two differ strongly.
 #pragma once
+#include <functional>
+
 #include "kernel.hpp"
+#include "particles.hpp"
 
 namespace mps {
 
@@ -12,5 +15,9 @@ struct LatticeSums {
 };
 
 LatticeSums lattice_sums(const Kernel& kernel, double re, double l0, int dimension);
+
+// sum over the lattice points x_j != 0 with |x_j| < re of term(x_j, |x_j|): the one lattice
+// enumeration behind n0, lambda and the calibration of the Laplacians of eqs. 20-21.
+double lattice_sum(double re, double l0, int dimension, const std::function<double(const Vec3&, double)>& term);
 
 }  // namespace mps

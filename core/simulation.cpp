@@ -36,7 +36,7 @@ Simulation::Simulation(const CaseSpec& spec) : Simulation(spec, particles_of_box
 Simulation::Simulation(const CaseSpec& spec, Particles particles)
     : spec_(spec),
       particles_(std::move(particles)),
-      models_(make_models(spec.solver, spec.l0)),
+      models_(make_models(spec.solver, spec.l0, spec.dimension)),
       probes_(spec.probes, particles_) {
   const int d = spec_.dimension;
   const double l0 = spec_.l0;
@@ -44,6 +44,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   scales_.number_density = scale_for(*models_.kernel, radii.number_density, l0, d);
   scales_.gradient = scale_for(*models_.kernel, radii.gradient, l0, d);
   scales_.laplacian = scale_for(*models_.kernel, radii.laplacian, l0, d);
+  models_.laplacian->calibrate(*models_.kernel, scales_.laplacian.re, l0, d);
   const double re_max = l0 * std::max({radii.number_density, radii.gradient, radii.laplacian});
 
   if (particles_.count(ParticleType::fluid) == 0) {
@@ -117,7 +118,7 @@ void Simulation::compute_number_density() {
   }
 }
 
-// Eq. 32, first half: u* = u^n + dt (nu <lap u>^n + g).
+// Eq. 32, first half, with eq. 34's turbulent stress: u* = u^n + dt (nu <lap u>^n + g + (1/rho) div tau).
 void Simulation::predict_velocity() {
   models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, work_);
   const double dt = spec_.time.dt;
@@ -125,8 +126,13 @@ void Simulation::predict_velocity() {
   const Vec3 g = spec_.physics.gravity;
   const long n = static_cast<long>(particles_.size());
 #pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) work_[i] = nu * work_[i] + g;
+  if (models_.turbulence) {
+    models_.turbulence->add_acceleration(particles_, neighbours_, *models_.kernel, scales_, dt, work_);
+  }
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    if (particles_.is_fluid(i)) particles_.velocity[i] += dt * (nu * work_[i] + g);
+    if (particles_.is_fluid(i)) particles_.velocity[i] += dt * work_[i];
   }
 }
 

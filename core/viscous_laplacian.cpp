@@ -1,12 +1,13 @@
 #include "viscous_laplacian.hpp"
 
+#include "reference_values.hpp"
+
 namespace mps {
 
-void LaplacianStandard::apply(const Particles& particles, const NeighbourSearch& neighbours,
-                              const Kernel& kernel, const OperatorScale& scale,
-                              std::vector<Vec3>& laplacian) const {
+void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                             const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
-  const double factor = 2.0 * particles.dimension / (scale.lambda * scale.n0);
+  const int d = particles.dimension;
   laplacian.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -16,10 +17,37 @@ void LaplacianStandard::apply(const Particles& particles, const NeighbourSearch&
       const int j = neighbours.neighbour(k);
       const double r = neighbours.distance(k);
       if (r >= scale.re || particles.type[j] == ParticleType::lost) continue;
-      sum += kernel.weight(r, scale.re) * (particles.velocity[j] - particles.velocity[i]);
+      sum += pair_weight(kernel, r, scale.re, d) * (particles.velocity[j] - particles.velocity[i]);
     }
-    laplacian[i] = factor * sum;
+    laplacian[i] = factor_ * sum;
   }
+}
+
+void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, int dimension) {
+  const LatticeSums sums = lattice_sums(kernel, re, l0, dimension);
+  factor_ = 2.0 * dimension / (sums.lambda * sums.n0);  // eq. 14
+}
+
+double LaplacianStandard::pair_weight(const Kernel& kernel, double r, double re, int) const {
+  return kernel.weight(r, re);
+}
+
+void LatticeCalibratedLaplacian::calibrate(const Kernel& kernel, double re, double l0, int dimension) {
+  const double n0 = lattice_sums(kernel, re, l0, dimension).n0;
+  // lap(x^2) at the origin: phi_ij = x_j^2 - 0.
+  const double sum = lattice_sum(re, l0, dimension, [&](const Vec3& x, double r) {
+    return x.x() * x.x() * pair_weight(kernel, r, re, dimension);
+  });
+  raw_lattice_value_ = prefactor(dimension) * sum / n0;
+  factor_ = 2.0 / sum;  // the paper's prefactor/n0 times the calibration 2/raw
+}
+
+double LaplacianKhayyerGotoh::pair_weight(const Kernel& kernel, double r, double re, int dimension) const {
+  return kernel.second_derivative(r, re) + (dimension - 3) * kernel.derivative(r, re) / r;  // eq. 20
+}
+
+double LaplacianXuJin::pair_weight(const Kernel& kernel, double r, double re, int dimension) const {
+  return ((dimension + 2) * kernel.weight(r, re) + r * kernel.derivative(r, re)) / (r * r);  // eq. 21
 }
 
 }  // namespace mps

@@ -78,7 +78,9 @@ TEST_P(Operators, LaplacianIsWithinTwoPercentOnQuadraticFields) {
       block.particles.velocity[i] = mps::Vec3(x.x() * x.x(), x.x() * x.y() + x.y() * x.y(), 0.0);
     }
     std::vector<mps::Vec3> laplacian;
-    mps::LaplacianStandard().apply(block.particles, block.neighbours, block.kernel, block.scale(re), laplacian);
+    mps::LaplacianStandard standard;
+    standard.calibrate(block.kernel, re * block.l0, block.l0, dimension);
+    standard.apply(block.particles, block.neighbours, block.kernel, block.scale(re), laplacian);
     int checked = 0;
     for (std::size_t i = 0; i < block.particles.size(); ++i) {
       if (!block.interior(i, re)) continue;

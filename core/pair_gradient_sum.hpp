@@ -1,0 +1,37 @@
+// The MPS gradient pair sum (d/n0) sum_j term(j) w_ij / r^2 of eqs. 12, 13 and 36, over the
+// neighbours within the operator's radius that are not lost. term(j, r_ij) carries the
+// difference (f_j - f_i) combined with r_ij: a dot product gives the divergence (eq. 13), an
+// outer product the velocity gradient (eq. 36), a tensor times r_ij a row-wise divergence.
+#pragma once
+#include <vector>
+
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operator_scale.hpp"
+
+namespace mps {
+
+template <typename Result, typename Term, typename Includes>
+void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                       const OperatorScale& scale, Includes includes_particle, Term term,
+                       std::vector<Result>& out) {
+  const long n = static_cast<long>(particles.size());
+  const double factor = static_cast<double>(particles.dimension) / scale.n0;
+  out.resize(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    Result sum = Result::Zero();
+    if (includes_particle(i)) {
+      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+        const int j = neighbours.neighbour(k);
+        const double r = neighbours.distance(k);
+        if (r >= scale.re || r <= 0.0 || particles.type[j] == ParticleType::lost) continue;
+        const Vec3 rij = particles.position[j] - particles.position[i];
+        sum += (kernel.weight(r, scale.re) / (r * r)) * term(i, j, rij);
+      }
+    }
+    out[i] = factor * sum;
+  }
+}
+
+}  // namespace mps

@@ -1,0 +1,27 @@
+#include "poisson_source_highorder.hpp"
+
+namespace mps {
+
+void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vector<double>& source) const {
+  const Particles& p = context.particles;
+  const NeighbourSearch& nb = context.neighbours;
+  const OperatorScale& scale = context.scales.number_density;
+  const std::vector<Vec3>& u = context.velocity;
+  const double factor = -context.density / (scale.n0 * context.dt);
+  const long n = static_cast<long>(p.size());
+  source.assign(n, 0.0);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (!p.carries_pressure(i)) continue;
+    double rate = 0.0;  // (Dn/Dt)_i
+    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+      const int j = nb.neighbour(k);
+      const double r = nb.distance(k);
+      if (r >= scale.re || r <= 0.0 || p.type[j] == ParticleType::lost) continue;
+      rate += context.kernel.derivative(r, scale.re) * (p.position[j] - p.position[i]).dot(u[j] - u[i]) / r;
+    }
+    source[i] = factor * rate;
+  }
+}
+
+}  // namespace mps

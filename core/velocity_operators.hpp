@@ -1,0 +1,29 @@
+// Operators on a velocity field built on the MPS gradient sum (pair_gradient_sum.hpp).
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "kernel.hpp"
+#include "neighbour_search.hpp"
+#include "operator_scale.hpp"
+
+namespace mps {
+
+using Mat3 = Eigen::Matrix3d;
+
+// Eq. 13: <div u>_i = (d/n0) sum_j (u_ij . r_ij) w_ij / r^2, for the particles that carry
+// pressure (the divergence sources of eqs. 27-28); zero for the others.
+void velocity_divergence(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                         const OperatorScale& scale, const std::vector<Vec3>& velocity,
+                         std::vector<double>& divergence);
+
+// Eq. 36: (du_a/dx_b)_i = (d/n0) sum_j (u_a,j - u_a,i)(x_b,j - x_b,i) w_ij / r^2 for fluid particles.
+void velocity_gradient(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                       const OperatorScale& scale, const std::vector<Vec3>& velocity, std::vector<Mat3>& gradient);
+
+// EQUATIONS.md eq. 37 form (a): (div tau)_a,i = (d/n0) sum_j (tau_ab,j - tau_ab,i) x_b,ij w_ij / r^2
+// for fluid particles; the tensor of non-fluid particles is taken as given (zero at walls).
+void tensor_divergence(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                       const OperatorScale& scale, const std::vector<Mat3>& tensor, std::vector<Vec3>& divergence);
+
+}  // namespace mps
