@@ -12,3 +12,25 @@ add_test(NAME integration.bad_input_exits_2_and_writes_nothing
           ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/bad_input)
 set_tests_properties(integration.hydrostatic_2d_bottom_pressure integration.hydrostatic_3d_bottom_pressure
   PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
+
+# Issue 3: each pressure formulation in the still tank, and each preset on the coarse dam break.
+add_test(NAME integration.hydrostatic_2d_pressure_divergence
+  COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_divergence 0.03
+          --set solver.pressure=divergence)
+add_test(NAME integration.hydrostatic_2d_pressure_mixed_paper_divergence_settings
+  COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_mixed 0.03
+          --set solver.pressure=mixed --set solver.kernel=lee --set solver.gradient=sanchez_mondragon
+          --set solver.lambda=corrected --set solver.radii.number_density=3.1 --set solver.radii.gradient=3.1
+          --set solver.radii.laplacian=3.1 --set time.dt=0.0014)
+foreach(preset paper-original paper-wc)
+  add_test(NAME integration.dam_break_small_preset_${preset}
+    COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/preset_dam_break_check.py $<TARGET_FILE:mps>
+            ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/dam_break_small_${preset} ${preset})
+  set_tests_properties(integration.dam_break_small_preset_${preset} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
+set_tests_properties(integration.hydrostatic_2d_pressure_divergence
+                     integration.hydrostatic_2d_pressure_mixed_paper_divergence_settings
+  PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
