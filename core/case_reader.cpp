@@ -51,6 +51,8 @@ nlohmann::json parse_case_text(const std::string& text, const std::string& sourc
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source + ": not valid JSON at byte " + std::to_string(e.byte) + " (" +
                      printable(std::string(e.what()).substr(0, 120)) + ")");
+  } catch (const nlohmann::json::exception& e) {  // a number beyond double's range (1e999)
+    throw InputError(source + ": not a valid case (" + printable(std::string(e.what()).substr(0, 120)) + ")");
   }
 }
 
@@ -293,12 +295,15 @@ void read_solver(JsonFields solver, SolverSpec& s) {
 void check_time_counts(const JsonFields& time, const TimeSpec& t) {
   constexpr double kMaxSteps = 1e12;
   constexpr double kMaxFrames = 1e6;
-  if (t.end / t.dt > kMaxSteps) {
-    time.fail("dt", "gives " + std::to_string(t.end / t.dt) + " steps to time.end, more than 1e12");
-  }
+  const auto count = [](double x) {
+    std::ostringstream text;
+    text.precision(3);
+    text << x;
+    return text.str();
+  };
+  if (t.end / t.dt > kMaxSteps) time.fail("dt", "gives " + count(t.end / t.dt) + " steps to time.end, more than 1e12");
   if (t.end / t.output_interval > kMaxFrames) {
-    time.fail("output_interval", "gives " + std::to_string(t.end / t.output_interval) +
-                                     " frames to time.end, more than 1e6");
+    time.fail("output_interval", "gives " + count(t.end / t.output_interval) + " frames to time.end, more than 1e6");
   }
 }
 

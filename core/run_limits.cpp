@@ -67,19 +67,19 @@ double default_memory_limit_mb() {
   return 0.8 * static_cast<double>(pages) * static_cast<double>(page_size) / (1024.0 * 1024.0);
 }
 
-RunEstimate estimate_run(const CaseSpec& spec, const std::vector<Bounds>& shapes) {
+RunEstimate estimate_run(const CaseSpec& spec, const std::string& source, const std::vector<Bounds>& shapes) {
   const int d = spec.dimension;
   Accumulator all{spec};
   for (std::size_t i = 0; i < spec.tanks.size(); ++i) {
     const auto& t = spec.tanks[i];
-    all.add(t.min, t.max, t.wall_layers + t.dummy_layers, true, indexed(spec.name + ": geometry.tanks", i));
+    all.add(t.min, t.max, t.wall_layers + t.dummy_layers, true, indexed(source + ": geometry.tanks", i));
   }
   for (std::size_t i = 0; i < spec.solid_boxes.size(); ++i) {
     const auto& s = spec.solid_boxes[i];
-    all.add(s.min, s.max, 0, false, indexed(spec.name + ": geometry.solid_boxes", i));
+    all.add(s.min, s.max, 0, false, indexed(source + ": geometry.solid_boxes", i));
   }
   for (std::size_t i = 0; i < spec.fluid_boxes.size(); ++i) {
-    all.add(spec.fluid_boxes[i].min, spec.fluid_boxes[i].max, 0, false, indexed(spec.name + ": geometry.fluid_boxes", i));
+    all.add(spec.fluid_boxes[i].min, spec.fluid_boxes[i].max, 0, false, indexed(source + ": geometry.fluid_boxes", i));
   }
   for (const auto& b : shapes) all.add(b.min, b.max, 8, false, b.where);  // 8: the most layers a solid has
 
@@ -91,8 +91,8 @@ RunEstimate estimate_run(const CaseSpec& spec, const std::vector<Bounds>& shapes
   // The search grid spans the domain: the case's, or the scene with room above (simulation.cpp).
   Vec3 lo = all.lo, hi = all.hi;
   if (spec.has_domain) {
-    all.check_place(spec.domain_min, spec.name + ": geometry.domain.min");
-    all.check_place(spec.domain_max, spec.name + ": geometry.domain.max");
+    all.check_place(spec.domain_min, source + ": geometry.domain.min");
+    all.check_place(spec.domain_max, source + ": geometry.domain.max");
     lo = spec.domain_min;
     hi = spec.domain_max;
   } else if (e.particles > 0.0) {
@@ -104,19 +104,19 @@ RunEstimate estimate_run(const CaseSpec& spec, const std::vector<Bounds>& shapes
   return e;
 }
 
-void check_run_limits(const CaseSpec& spec, const std::vector<Bounds>& shapes) {
-  const RunEstimate e = estimate_run(spec, shapes);
+void check_run_limits(const CaseSpec& spec, const std::string& source, const std::vector<Bounds>& shapes) {
+  const RunEstimate e = estimate_run(spec, source, shapes);
   const double memory_limit = spec.limits.max_memory_mb > 0.0 ? spec.limits.max_memory_mb : default_memory_limit_mb();
   std::ostringstream why;
   why.precision(3);
   if (!(e.particles <= spec.limits.max_particles)) {
-    why << spec.name << ": limits.max_particles: the case would build about " << e.particles
+    why << source << ": limits.max_particles: the case would build about " << e.particles
         << " particles, more than the limit of " << spec.limits.max_particles
         << " (raise limits.max_particles, or a larger l0)";
     throw InputError(why.str());
   }
   if (!(e.memory_mb <= memory_limit)) {
-    why << spec.name << ": limits.max_memory_mb: the case would need about " << e.memory_mb << " MB ("
+    why << source << ": limits.max_memory_mb: the case would need about " << e.memory_mb << " MB ("
         << e.particles << " particles, " << e.cells << " search cells), more than the limit of " << memory_limit
         << " MB (raise limits.max_memory_mb, or a larger l0 or smaller geometry.domain)";
     throw InputError(why.str());

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libsuitesparse-dev libcgal-dev libgmp-dev libmpfr-dev libgmsh-dev gmsh
   libgtest-dev nlohmann-json3-dev libpython3-dev python3-matplotlib python3-numpy
   xvfb xauth
+  clang libclang-rt-14-dev libomp-dev   # the MPS_HARDENING build: clang, libFuzzer, clang's OpenMP
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -101,7 +101,7 @@ int mps_run(const std::vector<std::string>& args) {
       resolved = mps::resolve_case_json(arguments.request);
     }
     const mps::CaseSpec spec = mps::parse_case(resolved, case_path);
-    mps::check_run_limits(spec, mps::geometry::shape_bounds(spec));  // before a particle is built
+    mps::check_run_limits(spec, case_path, mps::geometry::shape_bounds(spec));  // before a particle is built
     // geometry/ builds boxes and mesh shapes alike; its warnings (repairs, overlaps) go to stderr.
     mps::geometry::Scene scene = mps::geometry::build_scene(spec);
     for (const auto& w : scene.warnings) std::cerr << "mps: warning: " << w << "\n";
