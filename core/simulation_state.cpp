@@ -18,6 +18,7 @@ void for_each_model(const SolverModels& models, Visit visit) {
   visit("lambda", models.lambda.get());
   visit("free_surface", models.free_surface.get());
   visit("collision", models.collision.get());
+  visit("turbulence", models.turbulence.get());
 }
 
 }  // namespace
