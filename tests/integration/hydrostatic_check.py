@@ -48,13 +48,17 @@ lattice_count = 1
 for a in range(spec["dimension"]):
     lattice_count *= round((fluid_box["max"][a] - fluid_box["min"][a]) / spec["l0"])
 checks.expect(int(fluid.sum()) == lattice_count, f"fluid particle count conserved ({int(fluid.sum())} of {lattice_count})")
+# The wall is the line of the first wall layer's particles, l0/2 outside the tank's inner box:
+# a fluid particle beyond it has started through the wall.
 tank = spec["geometry"]["tanks"][0]
+half = 0.5 * spec["l0"]
 inside = np.ones(len(points), dtype=bool)
 for a in range(spec["dimension"]):
-    inside &= points[:, a] >= tank["min"][a]
+    inside &= points[:, a] > tank["min"][a] - half
     if a != up:
-        inside &= points[:, a] <= tank["max"][a]
-checks.expect(bool(inside[fluid].all()), f"every fluid particle inside the tank ({int((~inside[fluid]).sum())} outside)")
+        inside &= points[:, a] < tank["max"][a] + half
+checks.expect(bool(inside[fluid].all()),
+              f"no fluid particle beyond the first wall layer ({int((~inside[fluid]).sum())} beyond)")
 speed = np.linalg.norm(arrays["velocity"][fluid], axis=1).max()
 print(f"largest fluid speed at the end: {speed:.4f} m/s ({speed / np.sqrt(g * depth):.4f} sqrt(gH))")
 checks.finish()
