@@ -14,15 +14,13 @@
 #include "case_reader.hpp"
 #include "commands.h"
 #include "errors.hpp"
+#include "mpsCaseLoader.h"
 #include "mpsRunOutput.h"
 #include "probe_sampler.h"
 #include "progress_line.h"
 #include "run_checkpoints.h"
-#include "run_limits.hpp"
 #include "run_summary.h"
 #include "stop_signal.h"
-#include "build_scene.hpp"
-#include "shape_bounds.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -101,11 +99,10 @@ int mps_run(const std::vector<std::string>& args) {
       resolved = mps::resolve_case_json(arguments.request);
     }
     const mps::CaseSpec spec = mps::parse_case(resolved, case_path);
-    mps::check_run_limits(spec, case_path, mps::geometry::shape_bounds(spec));  // before a particle is built
-    // geometry/ builds boxes and mesh shapes alike; its warnings (repairs, overlaps) go to stderr.
-    mps::geometry::Scene scene = mps::geometry::build_scene(spec);
-    for (const auto& w : scene.warnings) std::cerr << "mps: warning: " << w << "\n";
-    simulation = std::make_unique<mps::Simulation>(spec, std::move(scene.particles));
+    // The one way a case is built (shared with vtkMPSSimulation); warnings go to stderr.
+    std::vector<std::string> warnings;
+    simulation = mpsBuildSimulation(spec, case_path, warnings);
+    for (const auto& w : warnings) std::cerr << "mps: warning: " << w << "\n";
     if (resume) simulation->restore(resume->state);
   } catch (const mps::InputError& e) {
     std::cerr << "mps: " << e.what() << "\n";

@@ -1,0 +1,24 @@
+# The VTK layer in ParaView: the plugin loaded in pvpython on a tiny dam break.
+# Tests that do not render run headless (pvpython --dr); the one that renders runs
+# on a private Xvfb (Debian's ParaView renders through X only, DEPENDENCIES.md;
+# run_with_display.sh says why not xvfb-run -a).
+set(plugin $<TARGET_FILE:MPSPlugin>)
+set(small_dam_break "${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case_small.json")
+
+add_test(NAME pv.simulation_matches_mps_run
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/simulation_matches_mps_run.py
+          ${plugin} $<TARGET_FILE:mps> ${small_dam_break} ${MPS_TEST_OUTPUT}/pv_simulation_matches_mps_run)
+add_test(NAME pv.earlier_time_reproduces_frame
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/earlier_time_reproduces_frame.py
+          ${plugin} ${small_dam_break})
+add_test(NAME pv.bad_input_gives_empty_output
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_gives_empty_output.py
+          ${plugin} ${small_dam_break})
+add_test(NAME pv.case_script_renders
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/case_script_renders.py
+          ${plugin} ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/probe_in_pipeline.py
+          ${MPS_TEST_OUTPUT}/pv_case_script_renders)
+# One thread each: the machine is small and the tests compare bit for bit.
+set_tests_properties(pv.simulation_matches_mps_run pv.earlier_time_reproduces_frame
+  pv.bad_input_gives_empty_output pv.case_script_renders
+  PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)

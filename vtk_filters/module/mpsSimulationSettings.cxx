@@ -1,0 +1,46 @@
+#include "mpsSimulationSettings.h"
+
+#include <sstream>
+
+const char* const mpsKeepCaseChoice = "(case)";
+
+namespace {
+
+bool keeps_case(const std::string& value) { return value.empty() || value == mpsKeepCaseChoice; }
+
+// 17 digits: the number read back from the override is the number set.
+std::string assignment(const std::string& key, double value) {
+  std::ostringstream text;
+  text.precision(17);
+  text << key << "=" << value;
+  return text.str();
+}
+
+}  // namespace
+
+std::string mpsChoiceKey(const std::string& category) {
+  // The linear solver is an object in the case file ({"name": ..., "tolerance": ...}).
+  if (category == "linear_solver") return "solver.linear_solver.name";
+  return "solver." + category;
+}
+
+mps::CaseRequest mpsSimulationSettings::Request() const {
+  mps::CaseRequest request;
+  request.path = this->CaseFile;
+  if (!keeps_case(this->Preset)) request.preset = this->Preset;
+  for (const auto& [category, name] : this->Choices) {
+    if (!keeps_case(name)) request.overrides.push_back(mpsChoiceKey(category) + "=" + name);
+  }
+  if (this->L0 > 0.0) request.overrides.push_back(assignment("l0", this->L0));
+  if (this->Dt > 0.0) request.overrides.push_back(assignment("time.dt", this->Dt));
+  if (this->EndTime > 0.0) request.overrides.push_back(assignment("time.end", this->EndTime));
+  request.overrides.insert(request.overrides.end(), this->Overrides.begin(), this->Overrides.end());
+  return request;
+}
+
+std::string mpsSimulationSettings::Key() const {
+  const mps::CaseRequest request = this->Request();
+  std::string key = request.path + '\n' + request.preset;
+  for (const auto& o : request.overrides) key += '\n' + o;
+  return key;
+}

@@ -1,0 +1,123 @@
+#include "vtkMPSWallPressureProbe.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "mpsPolyDataParticles.h"
+#include "probes.hpp"
+
+namespace {
+
+mps::ProbeSpec parse_probe(const std::string& definition, double radius) {
+  std::istringstream in(definition);
+  mps::ProbeSpec spec;
+  spec.sensor_radius = radius;
+  in >> spec.name >> spec.position[0] >> spec.position[1] >> spec.position[2];
+  if (!in) throw std::runtime_error("probe '" + definition + "': expected \"name x y z [nx ny nz]\"");
+  in >> spec.normal[0] >> spec.normal[1] >> spec.normal[2];
+  if (radius > 0.0 && !(in && spec.normal.norm() > 0.0)) {
+    throw std::runtime_error("probe '" + definition + "': a sensor radius needs the wall's normal (name x y z nx ny nz)");
+  }
+  return spec;
+}
+
+vtkSmartPointer<vtkDoubleArray> named_values(const char* name, vtkIdType n) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(n);
+  return array;
+}
+
+// One vertex per probe at its point, carrying what ProbeSet::read gives
+// (per probe: the nearest wall particle's pressure, then the sensor mean if any).
+void fill_output(const std::vector<mps::ProbeSpec>& specs, const std::vector<double>& values, vtkPolyData* output) {
+  const auto n = static_cast<vtkIdType>(specs.size());
+  const bool sensor = n > 0 && specs.front().sensor_radius > 0.0;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto vertices = vtkSmartPointer<vtkCellArray>::New();
+  auto names = vtkSmartPointer<vtkStringArray>::New();
+  names->SetName("probe_name");
+  auto pressure = named_values("pressure", n);
+  auto sensor_pressure = named_values("pressure_sensor", n);
+  std::size_t k = 0;
+  for (vtkIdType i = 0; i < n; ++i) {
+    const auto& x = specs[i].position;
+    vertices->InsertNextCell(1, &i);
+    points->InsertNextPoint(x[0], x[1], x[2]);
+    names->InsertNextValue(specs[i].name);
+    pressure->SetValue(i, values[k++]);
+    if (sensor) sensor_pressure->SetValue(i, values[k++]);
+  }
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  output->GetPointData()->AddArray(pressure);
+  if (sensor) output->GetPointData()->AddArray(sensor_pressure);
+  output->GetPointData()->AddArray(names);
+  output->GetPointData()->SetActiveScalars("pressure");
+}
+
+}  // namespace
+
+vtkStandardNewMacro(vtkMPSWallPressureProbe);
+
+vtkMPSWallPressureProbe::vtkMPSWallPressureProbe() = default;
+vtkMPSWallPressureProbe::~vtkMPSWallPressureProbe() = default;
+
+void vtkMPSWallPressureProbe::AddProbe(const char* definition) {
+  this->Probes.emplace_back(definition ? definition : "");
+  this->Modified();
+}
+
+void vtkMPSWallPressureProbe::ClearProbes() {
+  if (this->Probes.empty()) return;
+  this->Probes.clear();
+  this->Modified();
+}
+
+int vtkMPSWallPressureProbe::FillInputPortInformation(int, vtkInformation* info) {
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+int vtkMPSWallPressureProbe::RequestData(vtkInformation*, vtkInformationVector** inputs,
+                                         vtkInformationVector* outputs) {
+  vtkPointSet* input = vtkPointSet::GetData(inputs[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputs);
+  if (!input || input->GetNumberOfPoints() == 0) return 1;  // nothing upstream (e.g. bad case): empty
+  try {
+    std::vector<mps::ProbeSpec> specs;
+    for (const auto& definition : this->Probes) specs.push_back(parse_probe(definition, this->SensorRadius));
+    const mps::Particles particles = mpsPolyDataParticles(input);
+    // Built for every frame: cheap next to a solver step, and right for any input.
+    const mps::ProbeSet probes(specs, particles);
+    fill_output(specs, probes.read(particles), output);
+  } catch (const std::exception& e) {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 1;
+  }
+  if (input->GetInformation()->Has(vtkDataObject::DATA_TIME_STEP())) {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+                                  input->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()));
+  }
+  return 1;
+}
+
+void vtkMPSWallPressureProbe::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  for (const auto& p : this->Probes) os << indent << "Probe: " << p << "\n";
+  os << indent << "SensorRadius: " << this->SensorRadius << "\n";
+}

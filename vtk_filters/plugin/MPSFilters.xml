@@ -1,0 +1,153 @@
+<!-- Server-manager XML of the MPS plugin: the proxies that pvpython scripts and
+     the ParaView GUI see (DESIGN.md contract: MPSSimulation, MPSWallPressureProbe).
+     The drop-down lists are filled from the solver's catalogue at run time
+     (Get*Names), so they never go stale when the catalogue grows. -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="MPSSimulation" class="vtkMPSSimulation" label="MPS Simulation">
+      <Documentation short_help="Runs an MPS case; one particles polydata per output time.">
+        Opens a case file (as `mps run` does), reports its output times and advances the solver to the
+        time the pipeline asks for. Every property is the `mps run --set` override it stands for;
+        0 or (case) keeps the case's value.
+      </Documentation>
+      <StringVectorProperty name="CaseFile" command="SetCaseFile" number_of_elements="1">
+        <FileListDomain name="files"/>
+        <Hints><FileChooser extensions="json" file_description="MPS case files"/></Hints>
+        <Documentation>The case file (JSON).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PresetNames" command="GetPresetNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Preset" command="SetPreset" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="PresetNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>A preset of the catalogue (mps list); (case) keeps the case's.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="KernelNames" command="GetKernelNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Kernel" command="SetKernel" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="KernelNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.kernel: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="GradientNames" command="GetGradientNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Gradient" command="SetGradient" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="GradientNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.gradient: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LaplacianNames" command="GetLaplacianNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Laplacian" command="SetLaplacian" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="LaplacianNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.laplacian: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PressureNames" command="GetPressureNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Pressure" command="SetPressure" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="PressureNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.pressure: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LambdaNames" command="GetLambdaNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Lambda" command="SetLambda" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="LambdaNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.lambda: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="FreeSurfaceNames" command="GetFreeSurfaceNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="FreeSurface" command="SetFreeSurface" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="FreeSurfaceNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.free_surface: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TurbulenceNames" command="GetTurbulenceNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Turbulence" command="SetTurbulence" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="TurbulenceNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.turbulence: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CollisionNames" command="GetCollisionNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Collision" command="SetCollision" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="CollisionNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.collision: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LinearSolverNames" command="GetLinearSolverNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="LinearSolver" command="SetLinearSolver" number_of_elements="1" default_values="(case)">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="LinearSolverNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>solver.linear_solver: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="L0" command="SetL0" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Particle spacing l0 [m]; 0 keeps the case's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Dt" command="SetDt" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Time step [s]; 0 keeps the case's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EndTime" command="SetEndTime" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>End time [s]; 0 keeps the case's.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="Overrides" command="AddOverride" clean_command="ClearOverrides"
+                            repeat_command="1" number_of_elements_per_command="1" panel_visibility="advanced">
+        <Documentation>Further "dotted.key=value" overrides of the case (mps run --set), applied last.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The case's output times.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+  <ProxyGroup name="filters">
+    <SourceProxy name="MPSWallPressureProbe" class="vtkMPSWallPressureProbe" label="MPS Wall Pressure Probe">
+      <Documentation short_help="Wall pressure at named points, as probes.csv gives it.">
+        One point per probe with `pressure` (the nearest wall particle) and, with a sensor radius,
+        `pressure_sensor` (what a flush sensor face of that radius reads, as probes.csv). Use PlotDataOverTime
+        (OnlyReportSelectionStatistics=0) for the history.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>The particles of an MPS Simulation.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Probes" command="AddProbe" clean_command="ClearProbes"
+                            repeat_command="1" number_of_elements_per_command="1">
+        <Documentation>Probes, one per entry, as "name x y z [nx ny nz]": the point and (needed with a sensor radius) the wall's normal there.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SensorRadius" command="SetSensorRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radius [m] of the sensor face; 0: no pressure_sensor array.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
