@@ -6,7 +6,7 @@ surge front (../surge_front_2d/case.json), then into OUT:
   pressure_field_<preset>.png particles coloured by p/Pmax at several times (ParaView)
   surge_front.png            Z against T against Koshizuka & Oka (1996) and Martin & Moyce (1952)
   validation.json            the metrics of every preset (dam_break_metrics.py)
-Runs go to OUT/runs/. Rendering needs a display: run it as `xvfb-run -a pvpython study.py`.
+Runs go to OUT/runs/. Rendering needs a display: run it as `scripts/with_display.sh pvpython study.py`.
 
 usage: pvpython study.py --mps build/bin/mps --out results/dam_break_2d [--l0 0.012] [--presets a,b]
 """

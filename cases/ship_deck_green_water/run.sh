@@ -12,14 +12,5 @@ if command -v gmsh >/dev/null; then gmsh "$here/ship_deck.geo" -2 -o "$out/ship_
 "$mps" particles "$here/ship_deck.step" --l0 0.02 --layers 2,2 --out "$out/ship_deck_layers.vtp"
 "$mps" run "$here/case.json" --out "$out/3d"
 "$mps" run "$here/case_2d.json" --out "$out/2d"
-# Rendering needs an X display (Debian's ParaView has no offscreen path). A private
-# Xvfb rather than xvfb-run: xvfb-run's xauth step failed here ("bad X server connection").
-# -displayfd lets Xvfb pick a free display (a taken one gives the same error).
-if [ -z "$DISPLAY" ]; then
-  Xvfb -displayfd 3 -screen 0 1280x1024x24 3>"$out/.xvfb_display" >/dev/null 2>&1 &
-  xvfb=$!
-  trap 'kill $xvfb' EXIT
-  sleep 3
-  export DISPLAY=:$(cat "$out/.xvfb_display")
-fi
-pvpython "$here/plot_results.py" "$out/3d" "$out/2d"
+# Rendering needs an X display: a private Xvfb (scripts/with_display.sh says why).
+"$here/../../scripts/with_display.sh" pvpython "$here/plot_results.py" "$out/3d" "$out/2d"

@@ -1,7 +1,7 @@
 # The VTK layer in ParaView: the plugin loaded in pvpython on a tiny dam break.
 # Tests that do not render run headless (pvpython --dr); the one that renders runs
 # on a private Xvfb (Debian's ParaView renders through X only, DEPENDENCIES.md;
-# run_with_display.sh says why not xvfb-run -a).
+# scripts/with_display.sh says why not xvfb-run -a).
 set(plugin $<TARGET_FILE:MPSPlugin>)
 set(small_dam_break "${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case_small.json")
 
@@ -15,7 +15,7 @@ add_test(NAME pv.bad_input_gives_empty_output
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_gives_empty_output.py
           ${plugin} ${small_dam_break})
 add_test(NAME pv.case_script_renders
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/case_script_renders.py
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/case_script_renders.py
           ${plugin} ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/probe_in_pipeline.py
           ${MPS_TEST_OUTPUT}/pv_case_script_renders)
 # One thread each: the machine is small and the tests compare bit for bit.
