@@ -147,15 +147,20 @@ ShapeSource read_shape_source(JsonFields& entry, int dimension, const std::strin
   return shape;
 }
 
+// A box's "min" and "max" corners, max above min in every component.
+void read_box(JsonFields& box, int dimension, Vec3& min, Vec3& max) {
+  min = box.required_vector("min", dimension);
+  max = box.required_vector("max", dimension);
+  for (int a = 0; a < dimension; ++a) {
+    if (!(max[a] > min[a])) box.fail("max", "must exceed min in every component");
+  }
+}
+
 void read_region_of_interest(JsonFields& geometry, CaseSpec& spec) {
   if (!geometry.has("region_of_interest")) return;
   auto box = geometry.object("region_of_interest");
   spec.has_region_of_interest = true;
-  spec.region_min = box.required_vector("min", spec.dimension);
-  spec.region_max = box.required_vector("max", spec.dimension);
-  for (int a = 0; a < spec.dimension; ++a) {
-    if (!(spec.region_max[a] > spec.region_min[a])) box.fail("max", "must exceed min in every component");
-  }
+  read_box(box, spec.dimension, spec.region_min, spec.region_max);
   box.finish();
 }
 
@@ -183,45 +188,32 @@ void read_geometry(JsonFields geometry, CaseSpec& spec, const std::string& case_
   const int max_layers = 8;
   for (auto& t : geometry.objects("tanks")) {
     TankSpec tank;
-    tank.min = t.required_vector("min", d);
-    tank.max = t.required_vector("max", d);
+    read_box(t, d, tank.min, tank.max);
     tank.wall_layers = t.integer("wall_layers", 2, 1, max_layers);
     tank.dummy_layers = t.integer("dummy_layers", 2, 0, max_layers);
     tank.open_top = t.boolean("open_top", true);
-    for (int a = 0; a < d; ++a) {
-      if (!(tank.max[a] > tank.min[a])) t.fail("max", "must exceed min in every component");
-    }
     t.finish();
     spec.tanks.push_back(tank);
   }
   for (auto& s : geometry.objects("solid_boxes")) {
     SolidBoxSpec box;
-    box.min = s.required_vector("min", d);
-    box.max = s.required_vector("max", d);
+    read_box(s, d, box.min, box.max);
     box.wall_layers = s.integer("wall_layers", 2, 1, max_layers);
     box.dummy_layers = s.integer("dummy_layers", 2, 0, max_layers);
-    for (int a = 0; a < d; ++a) {
-      if (!(box.max[a] > box.min[a])) s.fail("max", "must exceed min in every component");
-    }
     s.finish();
     spec.solid_boxes.push_back(box);
   }
   for (auto& f : geometry.objects("fluid_boxes")) {
     FluidBoxSpec box;
-    box.min = f.required_vector("min", d);
-    box.max = f.required_vector("max", d);
+    read_box(f, d, box.min, box.max);
     box.velocity = f.vector("velocity", d, Vec3::Zero());
-    for (int a = 0; a < d; ++a) {
-      if (!(box.max[a] > box.min[a])) f.fail("max", "must exceed min in every component");
-    }
     f.finish();
     spec.fluid_boxes.push_back(box);
   }
   if (geometry.has("domain")) {
     auto domain = geometry.object("domain");
     spec.has_domain = true;
-    spec.domain_min = domain.required_vector("min", d);
-    spec.domain_max = domain.required_vector("max", d);
+    read_box(domain, d, spec.domain_min, spec.domain_max);
     domain.finish();
   }
   read_mesh_shapes(geometry, spec, case_file);
