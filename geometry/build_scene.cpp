@@ -1,5 +1,7 @@
 #include "build_scene.hpp"
 
+#include <sstream>
+
 #include "errors.hpp"
 #include "lattice_scene.hpp"
 #include "particle_layers.hpp"
@@ -36,7 +38,18 @@ Scene keep_region_of_interest(const CaseSpec& spec, Scene all) {
 
 }  // namespace
 
-Scene build_scene(const CaseSpec& spec) {
+Scene build_scene(const CaseSpec& spec, const std::vector<SurfaceSolid>& surfaces) {
+  if (!(spec.l0 > 0.0)) {
+    std::ostringstream what;
+    what << "l0 " << spec.l0 << ": the particle spacing must be positive";
+    throw InputError(what.str());
+  }
+  for (const auto& s : surfaces) {
+    if (s.wall_layers < 1 || s.wall_layers > 8 || s.dummy_layers < 0 || s.dummy_layers > 8) {
+      throw InputError(s.name + ": " + std::to_string(s.wall_layers) + " wall and " + std::to_string(s.dummy_layers) +
+                       " dummy layers (expected wall layers 1-8, dummy layers 0-8)");
+    }
+  }
   Scene scene;
   LatticeScene lattice(spec);
   NormalMap normals;
@@ -45,6 +58,10 @@ Scene build_scene(const CaseSpec& spec) {
   for (const auto& s : spec.mesh_solids) {
     const double deepest = (s.wall_layers + s.dummy_layers) * spec.l0;
     const SolidShape solid = load_shape(s.shape, spec.l0, spec.dimension, deepest, scene.warnings);
+    add_solid_layers(lattice, solid, s.wall_layers, s.dummy_layers, normals);
+  }
+  for (const auto& s : surfaces) {
+    const SolidShape solid(s.soup, s.name, s.repair, scene.warnings);
     add_solid_layers(lattice, solid, s.wall_layers, s.dummy_layers, normals);
   }
   for (std::size_t i = 0; i < spec.fluid_boxes.size(); ++i) {

@@ -2,11 +2,14 @@
 // lattice (core/lattice_scene.hpp). Solids first (boxes, then meshes), then the
 // fluid (boxes, then fluid meshes) where no solid forbids it; then the region of
 // interest, if any, drops the wall and dummy particles outside it.
+// Surfaces handed over in memory (vtkMPSParticleLayers: a pipeline's polydata)
+// go through the same steps as the case's mesh solids, after them.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "case_spec.hpp"
+#include "triangle_soup.hpp"
 
 namespace mps::geometry {
 
@@ -16,6 +19,17 @@ struct Scene {
   std::vector<std::string> warnings;  // repairs made, fluid regions overlapping solids
 };
 
-Scene build_scene(const CaseSpec& spec);
+// A solid whose surface is already triangles in case coordinates (no file, no placement).
+struct SurfaceSolid {
+  TriangleSoup soup;
+  std::string name;     // for messages: "NAME: not closed: ..."
+  bool repair = false;  // as ShapeSource::repair
+  int wall_layers = 2;  // 1-8
+  int dummy_layers = 2; // 0-8
+};
+
+// Throws InputError (one line) for l0 <= 0, layer counts out of range, or a
+// surface that bounds no volume (SolidShape).
+Scene build_scene(const CaseSpec& spec, const std::vector<SurfaceSolid>& surfaces = {});
 
 }  // namespace mps::geometry

@@ -14,11 +14,14 @@ add_test(NAME pv.earlier_time_reproduces_frame
 add_test(NAME pv.bad_input_gives_empty_output
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_gives_empty_output.py
           ${plugin} ${small_dam_break})
+add_test(NAME pv.particle_layers_match_mps_particles
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/particle_layers_match_mps_particles.py
+          ${plugin} $<TARGET_FILE:mps> ${MPS_TEST_OUTPUT}/pv_particle_layers_match_mps_particles)
 add_test(NAME pv.case_script_renders
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/case_script_renders.py
           ${plugin} ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/probe_in_pipeline.py
           ${MPS_TEST_OUTPUT}/pv_case_script_renders)
 # One thread each: the machine is small and the tests compare bit for bit.
 set_tests_properties(pv.simulation_matches_mps_run pv.earlier_time_reproduces_frame
-  pv.bad_input_gives_empty_output pv.case_script_renders
+  pv.bad_input_gives_empty_output pv.particle_layers_match_mps_particles pv.case_script_renders
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)

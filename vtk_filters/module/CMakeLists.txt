@@ -1,7 +1,7 @@
 # MPS::Filters: the VTK face of core/. The vtk* classes are pipeline algorithms
 # (wrapped for ParaView and Python); the mps* helpers are plain C++ adapters.
 vtk_module_add_module(MPS::Filters
-  CLASSES vtkMPSSimulation vtkMPSWallPressureProbe
+  CLASSES vtkMPSParticleLayers vtkMPSSimulation vtkMPSWallPressureProbe
   SOURCES mpsCaseLoader.cxx mpsParticlePolyData.cxx mpsPolyDataParticles.cxx mpsRunOutput.cxx
           mpsSimulationSettings.cxx
   NOWRAP_HEADERS mpsCaseLoader.h mpsParticlePolyData.h mpsPolyDataParticles.h mpsRunOutput.h

@@ -66,3 +66,17 @@ vtkSmartPointer<vtkPolyData> mpsParticlePolyData(const mps::Particles& particles
   pd->SetActiveScalars("pressure");
   return output;
 }
+
+vtkSmartPointer<vtkPolyData> mpsParticlePolyData(const mps::Particles& particles,
+                                                 const std::vector<mps::Vec3>& normals) {
+  auto output = mpsParticlePolyData(particles);
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName("normal");
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    array->SetTuple3(static_cast<vtkIdType>(i), normals[i].x(), normals[i].y(), normals[i].z());
+  }
+  output->GetPointData()->AddArray(array);
+  return output;
+}

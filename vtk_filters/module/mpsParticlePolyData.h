@@ -6,11 +6,18 @@
 
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 #include "mpsFiltersModule.h"
 #include "particles.hpp"
 
 class vtkPolyData;
 
 MPSFILTERS_EXPORT vtkSmartPointer<vtkPolyData> mpsParticlePolyData(const mps::Particles& particles);
+
+// The particles with their outward wall normals as the `normal` point array:
+// what `mps particles` writes and vtkMPSParticleLayers outputs.
+MPSFILTERS_EXPORT vtkSmartPointer<vtkPolyData> mpsParticlePolyData(const mps::Particles& particles,
+                                                                   const std::vector<mps::Vec3>& normals);
 
 #endif

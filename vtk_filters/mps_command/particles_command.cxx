@@ -1,9 +1,7 @@
 // mps particles GEOMETRY --l0 X --layers W,D --out FILE.vtp: the wall and dummy
 // layers that a geometry file gives on the case lattice, with their outward
 // normals, written as VTK XML for a look in ParaView before a case uses them.
-#include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -93,17 +91,6 @@ ParticlesArguments parse_arguments(const std::vector<std::string>& args) {
   return a;
 }
 
-void add_normals(vtkPolyData* data, const std::vector<mps::Vec3>& normals) {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName("normal");
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(normals.size()));
-  for (std::size_t i = 0; i < normals.size(); ++i) {
-    array->SetTuple3(static_cast<vtkIdType>(i), normals[i].x(), normals[i].y(), normals[i].z());
-  }
-  data->GetPointData()->AddArray(array);
-}
-
 }  // namespace
 
 int mps_particles(const std::vector<std::string>& args) {
@@ -117,8 +104,7 @@ int mps_particles(const std::vector<std::string>& args) {
     return 2;
   }
   for (const auto& w : scene.warnings) std::cerr << "mps: warning: " << w << "\n";
-  auto data = mpsParticlePolyData(scene.particles);
-  add_normals(data, scene.normal);
+  auto data = mpsParticlePolyData(scene.particles, scene.normal);
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetFileName(arguments.out.c_str());
   writer->SetInputData(data);

@@ -1,5 +1,5 @@
 <!-- Server-manager XML of the MPS plugin: the proxies that pvpython scripts and
-     the ParaView GUI see (DESIGN.md contract: MPSSimulation, MPSWallPressureProbe).
+     the ParaView GUI see (DESIGN.md contract: MPSSimulation, MPSWallPressureProbe; MPSParticleLayers of issue 6).
      The drop-down lists are filled from the solver's catalogue at run time
      (Get*Names), so they never go stale when the catalogue grows. -->
 <ServerManagerConfiguration>
@@ -128,6 +128,35 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="filters">
+    <SourceProxy name="MPSParticleLayers" class="vtkMPSParticleLayers" label="MPS Particle Layers">
+      <Documentation short_help="Wall and dummy particle layers of a closed surface, as mps particles writes them.">
+        The lattice points (spacing L0) inside the input surface at depth [0, WallLayers L0) are wall
+        particles (type 1), the next DummyLayers L0 dummies (type 2), each with the outward `normal` of the
+        nearest face: the particles that `mps particles GEOMETRY --l0 L0 --layers W,D` writes for the same
+        surface. An open or self-intersecting surface (unless Repair) gives an error and an empty output.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A closed surface (polygons are triangulated), in case coordinates.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="L0" command="SetL0" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Particle spacing l0 [m] of the case lattice; must be positive.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="WallLayers" command="SetWallLayers" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>Wall layers (1-8), as mps particles --layers W,D.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DummyLayers" command="SetDummyLayers" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>Dummy layers (0-8) below the wall layers.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Mend holes and self-intersections with CGAL (with a warning) instead of refusing the surface.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
     <SourceProxy name="MPSWallPressureProbe" class="vtkMPSWallPressureProbe" label="MPS Wall Pressure Probe">
       <Documentation short_help="Wall pressure at named points, as probes.csv gives it.">
         One point per probe with `pressure` (the nearest wall particle) and, with a sensor radius,
