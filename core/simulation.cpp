@@ -26,8 +26,10 @@ Particles particles_of_boxes(const CaseSpec& spec) {
   return build_particles(spec);
 }
 
-// A particle may move at most this many l0 in one step before the run is called unstable.
-constexpr double kCourantLimit = 1.0;
+// A particle that moves more than 2 l0 in one step can cross the two wall layers: the run
+// is then unstable. (Measured: at l0 = 0.012 m, dt = 1.4 ms, single spray particles of the
+// dam break's second impact reach Courant 1.35 while the flow stays sound.)
+constexpr double kCourantLimit = 2.0;
 
 }  // namespace
 
