@@ -57,6 +57,7 @@ void check_ply(const std::string& path, std::ifstream& in, std::uintmax_t size) 
   std::getline(in, line);
   if (line.rfind("ply", 0) != 0) refuse(path, "line 1", "not a PLY file (it must start with 'ply')");
   bool binary = false;
+  std::string element;  // the element the properties belong to; CGAL takes it unchecked
   std::vector<PlyElement> elements;
   for (int number = 2; std::getline(in, line); ++number) {
     if (number > 10000) refuse(path, "header", "no end_header in its first 10000 lines");
@@ -83,6 +84,20 @@ void check_ply(const std::string& path, std::ifstream& in, std::uintmax_t size) 
       if (!words || !(e.count >= 0.0)) refuse(path, place, "element '" + e.name + "' has no valid count");
       if (e.count > kMaxMeshElements) refuse(path, place, "element '" + e.name + "' announces more than 5e7 entries");
       if (e.name == "vertex" || e.name == "face") elements.push_back(e);
+      element = e.name;
+    } else if (word == "property") {
+      const std::string place = "line " + std::to_string(number);
+      if (element.empty()) refuse(path, place, "a property before any element");
+      // CGAL reads a vertex coordinate as float or double, whatever the header says.
+      std::string type, name, count_type;
+      words >> type;
+      if (type == "list") words >> count_type >> type;  // a list's name follows its two types
+      words >> name;
+      if (!count_type.empty()) type = "list";
+      const bool coordinate = element == "vertex" && (name == "x" || name == "y" || name == "z");
+      if (coordinate && type != "float" && type != "double" && type != "float32" && type != "float64") {
+        refuse(path, place, "vertex coordinate '" + name + "' is of type '" + type + "' (float or double are read)");
+      }
     }
   }
   refuse(path, "header", "truncated (no end_header)");

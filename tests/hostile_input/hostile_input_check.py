@@ -46,6 +46,8 @@ expected = {
     "mesh_ply_truncated.ply": "truncated",
     "mesh_ply_bad_index.ply": "ply",
     "mesh_ply_no_end_header.ply": "end_header",
+    "mesh_ply_property_before_element.ply": "a property before any element",  # CGAL crashed (fuzzing)
+    "mesh_ply_integer_coordinate.ply": "vertex coordinate 'y'",  # CGAL crashed (fuzzing)
     "mesh_obj_bad_index.obj": "obj",
     "mesh_obj_infinite.obj": "obj",
     "mesh_obj_garbage.obj": "obj",
