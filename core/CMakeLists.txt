@@ -38,6 +38,7 @@ add_library(mps_core
   lattice_scene.cpp
   scene_builder.cpp
   simulation.cpp
+  time_step_limits.cpp
   turbulence_k_epsilon.cpp
   turbulence_sps_les.cpp
   velocity_operators.cpp

@@ -309,6 +309,9 @@ void read_run_control(JsonFields& root, CaseSpec& spec) {
   spec.limits.max_particles = limits.number("max_particles", spec.limits.max_particles, 1.0, 1e12);
   spec.limits.max_memory_mb = limits.number("max_memory_mb", spec.limits.max_memory_mb, 0.0, 1e9);
   limits.finish();
+  auto output = root.object("output");
+  spec.output.fields = output.names("fields", OutputSpec::all_fields(), OutputSpec::all_fields());
+  output.finish();
 }
 
 }  // namespace
@@ -353,6 +356,15 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
   spec.time.end = time.required_number("end", 0.0, 1e6, true);
   spec.time.output_interval = time.number("output_interval", spec.time.end / 10.0, 0.0, kHuge, true);
   spec.time.probe_interval = time.number("probe_interval", 0.0, 0.0, kHuge);
+  if (time.has("adaptive")) {
+    auto adaptive = time.object("adaptive");
+    spec.time.adaptive = true;
+    spec.time.courant = adaptive.number("courant", spec.time.courant, 0.0, 1.0, true);
+    spec.time.max_dt = adaptive.number("max_dt", spec.time.dt, 0.0, 10.0, true);
+    adaptive.finish();
+    // Probes at fixed intervals count steps, which an adaptive run does not have in advance.
+    if (spec.time.probe_interval > 0.0) time.fail("probe_interval", "must be 0 (every step) with time.adaptive");
+  }
   check_time_counts(time, spec.time);
   time.finish();
 

@@ -121,6 +121,11 @@ struct TimeSpec {
   double end = 1.0;
   double output_interval = 0.1;
   double probe_interval = 0.0;  // 0: every step
+  // time.adaptive: dt = min(max_dt, courant l0 / u_max, the viscous and acoustic bounds) each
+  // step, the step before an output time shortened to land on it; dt is then the first step.
+  bool adaptive = false;
+  double courant = 0.2;
+  double max_dt = 0.0;  // 0: time.dt
 };
 
 // When `mps run` writes a checkpoint (besides on SIGINT / SIGTERM); 0 turns a rule off.
@@ -133,6 +138,16 @@ struct CheckpointSpec {
 struct LimitsSpec {
   double max_particles = 50e6;
   double max_memory_mb = 0.0;  // 0: 80 % of the machine's memory
+};
+
+// What a frame holds: the point arrays of DESIGN.md, all of them unless the case names fewer.
+struct OutputSpec {
+  static const std::vector<std::string>& all_fields() {
+    static const std::vector<std::string> fields = {"pressure", "velocity", "type", "number_density",
+                                                    "free_surface"};
+    return fields;
+  }
+  std::vector<std::string> fields = all_fields();
 };
 
 struct CaseSpec {
@@ -157,6 +172,7 @@ struct CaseSpec {
   Vec3 domain_max = Vec3::Zero();
   CheckpointSpec checkpoint;
   LimitsSpec limits;
+  OutputSpec output;
 };
 
 }  // namespace mps

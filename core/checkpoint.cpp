@@ -8,7 +8,7 @@ namespace {
 
 constexpr char kMagic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '\0'};
 // Bump when the layout below changes: an older file is then refused, not misread.
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the statistics carry the adaptive time, dt and speed
 
 void put_particles(BinaryRecordWriter& out, const Particles& p) {
   out.put<std::int32_t>(p.dimension);
@@ -48,6 +48,9 @@ void put_statistics(BinaryRecordWriter& out, const RunStatistics& s) {
   out.put<std::int32_t>(s.solver_iterations_max);
   out.put<std::int32_t>(s.solver_iterations_last);
   out.put<std::int64_t>(s.particles_lost);
+  out.put(s.time);
+  out.put(s.dt);
+  out.put(s.max_speed);
 }
 
 RunStatistics get_statistics(BinaryRecordReader& in) {
@@ -59,6 +62,9 @@ RunStatistics get_statistics(BinaryRecordReader& in) {
   s.solver_iterations_max = in.get<std::int32_t>();
   s.solver_iterations_last = in.get<std::int32_t>();
   s.particles_lost = in.get<std::int64_t>();
+  s.time = in.get<double>();
+  s.dt = in.get<double>();
+  s.max_speed = in.get<double>();
   if (s.steps < 0) in.fail("a negative step count");
   return s;
 }

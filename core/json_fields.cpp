@@ -1,5 +1,6 @@
 #include "json_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -104,6 +105,25 @@ std::string JsonFields::name(const std::string& key, const std::string& fallback
     if (a == n) return n;
   }
   fail(key, "unknown name '" + n + "' (valid: " + join(allowed) + ")");
+}
+
+std::vector<std::string> JsonFields::names(const std::string& key, const std::vector<std::string>& fallback,
+                                           const std::vector<std::string>& allowed) {
+  if (!has(key)) return fallback;
+  const auto& v = value(key);
+  if (!v.is_array()) fail(key, shown(v) + " is not a list of names (valid: " + join(allowed) + ")");
+  std::vector<std::string> result;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string item = key + "." + std::to_string(k);
+    if (!v[k].is_string()) fail(item, shown(v[k]) + " is not a name (valid: " + join(allowed) + ")");
+    const std::string n = v[k].get<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), n) == allowed.end()) {
+      fail(item, "unknown name '" + n + "' (valid: " + join(allowed) + ")");
+    }
+    if (std::find(result.begin(), result.end(), n) != result.end()) fail(item, "'" + n + "' is listed twice");
+    result.push_back(n);
+  }
+  return result;
 }
 
 Vec3 JsonFields::required_vector(const std::string& key, int dimension) {

@@ -23,6 +23,9 @@ class JsonFields {
   std::string name(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& allowed);
   std::string text(const std::string& key, const std::string& fallback);
+  // A list of names, each one of allowed (no repeats); fallback when absent.
+  std::vector<std::string> names(const std::string& key, const std::vector<std::string>& fallback,
+                                 const std::vector<std::string>& allowed);
   // A vector of `dimension` finite components; z is 0 for 2D cases.
   Vec3 vector(const std::string& key, int dimension, const Vec3& fallback);
   Vec3 required_vector(const std::string& key, int dimension);

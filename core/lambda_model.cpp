@@ -26,7 +26,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
       const int j = neighbours.neighbour(k);
       const double r = neighbours.distance(k);
       if (r >= scale.re || particles.type[j] == ParticleType::lost) continue;
-      const double w = kernel.weight(r, scale.re);
+      const double w = neighbours.weight(k, kernel, scale.re);
       sum_w += w;
       sum_u2w += (velocity[j] - velocity[i]).squaredNorm() * w;
     }

@@ -1,5 +1,8 @@
 #include "neighbour_search.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 
 namespace mps {
@@ -14,6 +17,19 @@ void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, 
     cells_[a] = (a < dimension) ? std::max(1L, static_cast<long>(std::ceil(extent / radius))) : 1L;
   }
   cell_start_.assign(static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2] + 1), 0);
+  cell_fill_.resize(cell_start_.size() - 1);
+}
+
+void NeighbourSearch::cache_weights(const Kernel& kernel, const std::vector<double>& radii) {
+  kernel_ = &kernel;
+  weight_radius_.clear();
+  for (double re : radii) {
+    if (std::find(weight_radius_.begin(), weight_radius_.end(), re) == weight_radius_.end()) {
+      weight_radius_.push_back(re);
+    }
+  }
+  weight_.resize(weight_radius_.size());
+  compute_weights();
 }
 
 bool NeighbourSearch::contains(const Vec3& x) const {
@@ -30,79 +46,132 @@ long NeighbourSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
+// Visits the candidates closer than the radius, in cell order, which within a cell is index
+// order: the pair list has the order of the two-pass search it replaced, so sums over it repeat.
 template <typename Visit>
-void NeighbourSearch::for_each_candidate(const std::vector<Vec3>& position, std::size_t i,
-                                         Visit visit) const {
+void NeighbourSearch::for_each_candidate(std::size_t i, const Vec3& xi, Visit visit) const {
   const long home = particle_cell_[i];
   const long cx = home % cells_[0];
   const long cy = (home / cells_[0]) % cells_[1];
   const long cz = home / (cells_[0] * cells_[1]);
   const long dz_reach = dimension_ == 3 ? 1 : 0;
   const double r2max = radius_ * radius_;
+  const long x_first = std::max(0L, cx - 1);
+  const long x_last = std::min(cells_[0] - 1, cx + 1);
   for (long dz = -dz_reach; dz <= dz_reach; ++dz) {
     const long z = cz + dz;
     if (z < 0 || z >= cells_[2]) continue;
     for (long dy = -1; dy <= 1; ++dy) {
       const long y = cy + dy;
       if (y < 0 || y >= cells_[1]) continue;
-      for (long dx = -1; dx <= 1; ++dx) {
-        const long x = cx + dx;
-        if (x < 0 || x >= cells_[0]) continue;
-        const long cell = (z * cells_[1] + y) * cells_[0] + x;
-        for (long k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-          const int j = cell_particles_[k];
-          if (static_cast<std::size_t>(j) == i) continue;
-          const double r2 = (position[j] - position[i]).squaredNorm();
-          if (r2 < r2max) visit(j, r2);
-        }
+      // The (up to) three cells of a row follow each other in the cell order: one run of candidates.
+      const long row = (z * cells_[1] + y) * cells_[0];
+      for (long k = cell_start_[row + x_first]; k < cell_start_[row + x_last + 1]; ++k) {
+        const double r2 = (cell_position_[k] - xi).squaredNorm();
+        if (r2 < r2max && static_cast<std::size_t>(cell_particles_[k]) != i) visit(cell_particles_[k], r2);
       }
     }
   }
 }
 
-void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
+void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
   const std::size_t n = position.size();
   particle_cell_.resize(n);
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
-  // Counting sort of particles by cell: particles of one cell are contiguous.
+  // Counting sort of particles by cell: particles of one cell are contiguous, in index order.
   for (std::size_t i = 0; i < n; ++i) {
     particle_cell_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]);
     if (particle_cell_[i] >= 0) ++cell_start_[particle_cell_[i] + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_particles_.resize(static_cast<std::size_t>(cell_start_.back()));
-  std::vector<long> fill(cell_start_.begin(), cell_start_.end() - 1);
+  cell_position_.resize(cell_particles_.size());
+  std::copy(cell_start_.begin(), cell_start_.end() - 1, cell_fill_.begin());
   for (std::size_t i = 0; i < n; ++i) {
-    if (particle_cell_[i] >= 0) cell_particles_[fill[particle_cell_[i]]++] = static_cast<int>(i);
-  }
-
-  offset_.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < static_cast<long>(n); ++i) {
-    std::size_t count = 0;
-    if (particle_cell_[i] >= 0) for_each_candidate(position, i, [&](int, double) { ++count; });
-    offset_[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-  index_.resize(offset_[n]);
-  distance_.resize(offset_[n]);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < static_cast<long>(n); ++i) {
     if (particle_cell_[i] < 0) continue;
-    std::size_t k = offset_[i];
-    for_each_candidate(position, i, [&](int j, double r2) {
-      index_[k] = j;
-      distance_[k] = std::sqrt(r2);
-      ++k;
-    });
+    const long slot = cell_fill_[particle_cell_[i]]++;
+    cell_particles_[slot] = static_cast<int>(i);
+    cell_position_[slot] = position[i];
+  }
+}
+
+// Blocks of particles, one per region: contiguous, so that each block's pairs stay in index order.
+bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
+  const long n = static_cast<long>(position.size());
+  const long blocks = static_cast<long>(used_.size());
+  bool fits = true;
+#pragma omp parallel reduction(&& : fits)
+  for (long t = omp_get_thread_num(); t < blocks; t += omp_get_num_threads()) {
+    const std::size_t limit = region_[t + 1];
+    std::size_t k = region_[t];
+    for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
+      begin_[i] = k;
+      if (particle_cell_[i] >= 0) {
+        for_each_candidate(i, position[i], [&](int j, double r2) {
+          if (k < limit) {
+            index_[k] = j;
+            distance_[k] = std::sqrt(r2);
+            for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
+              weight_[s][k] = kernel_->weight(distance_[k], weight_radius_[s]);
+            }
+          }
+          ++k;
+        });
+      }
+      end_[i] = k;
+    }
+    used_[t] = k - region_[t];
+    fits = fits && k <= limit;
+  }
+  return fits;
+}
+
+void NeighbourSearch::size_regions(const std::vector<std::size_t>& used) {
+  // 10 % room: neighbour counts drift slowly, so a region rarely has to grow.
+  for (std::size_t t = 0; t < used.size(); ++t) region_[t + 1] = region_[t] + used[t] + used[t] / 10 + 64;
+  index_.resize(region_.back());
+  distance_.resize(region_.back());
+  for (auto& w : weight_) w.resize(region_.back());
+}
+
+void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
+  const std::size_t n = position.size();
+  bin_particles(position, type);
+  begin_.resize(n);
+  end_.resize(n);
+  const std::size_t blocks = static_cast<std::size_t>(omp_get_max_threads());
+  if (used_.size() != blocks) {
+    used_.assign(blocks, 0);
+    region_.assign(blocks + 1, 0);
+  }
+  if (index_.size() < region_.back() || (!weight_.empty() && weight_[0].size() < region_.back())) {
+    size_regions(used_);
+  }
+  if (!fill_regions(position)) {
+    size_regions(used_);
+    fill_regions(position);
   }
 }
 
 void NeighbourSearch::refresh_distances(const std::vector<Vec3>& position) {
-  const long n = static_cast<long>(offset_.size()) - 1;
+  const long n = static_cast<long>(begin_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) distance_[k] = (position[index_[k]] - position[i]).norm();
+    for (std::size_t k = begin_[i]; k < end_[i]; ++k) distance_[k] = (position[index_[k]] - position[i]).norm();
+  }
+  compute_weights();
+}
+
+void NeighbourSearch::compute_weights() {
+  const long n = static_cast<long>(begin_.size());
+  for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
+    std::vector<double>& w = weight_[s];
+    const double re = weight_radius_[s];
+    w.resize(index_.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      for (std::size_t k = begin_[i]; k < end_[i]; ++k) w[k] = kernel_->weight(distance_[k], re);
+    }
   }
 }
 

@@ -1,9 +1,15 @@
 // Cell-linked neighbour search, O(N): particles are binned in cells of side re,
 // each particle looks at the 3^d cells around its own. The result is a CSR list
-// (offsets, indices, distances) of all pairs closer than re, built in parallel.
+// (begin, end, indices, distances) of all pairs closer than re, built in parallel in
+// one pass: each thread fills its own region of the list, sized from the last build
+// with some room (a region that overflows has the build repeated with larger ones).
+// Optionally it keeps the kernel weight w(r, re) of every pair for the radii the
+// operators use (cache_weights): every operator of a step reads the same w, so the
+// kernel is evaluated once per pair and radius instead of once per operator.
 #pragma once
 #include <vector>
 
+#include "kernel.hpp"
 #include "particles.hpp"
 
 namespace mps {
@@ -12,33 +18,55 @@ class NeighbourSearch {
  public:
   // Domain box of the cell grid; particles outside it must be marked lost first.
   void configure(const Vec3& domain_min, const Vec3& domain_max, double radius, int dimension);
+  // From now on build() and refresh_distances() store w(r, re) of each pair for each of these radii.
+  void cache_weights(const Kernel& kernel, const std::vector<double>& radii);
   void build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
 
   // Distances anew after small moves (a collision step) without a new search.
   void refresh_distances(const std::vector<Vec3>& position);
   double radius() const { return radius_; }
-  std::size_t begin(std::size_t i) const { return offset_[i]; }
-  std::size_t end(std::size_t i) const { return offset_[i + 1]; }
+  std::size_t begin(std::size_t i) const { return begin_[i]; }
+  std::size_t end(std::size_t i) const { return end_[i]; }
   int neighbour(std::size_t k) const { return index_[k]; }
   double distance(std::size_t k) const { return distance_[k]; }
-  std::size_t pair_count() const { return index_.size(); }
+  // kernel.weight(distance(k), re): the stored value when re is a cached radius of this kernel,
+  // computed otherwise (the same number either way).
+  double weight(std::size_t k, const Kernel& kernel, double re) const {
+    if (&kernel == kernel_) {
+      for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
+        if (weight_radius_[s] == re) return weight_[s][k];
+      }
+    }
+    return kernel.weight(distance_[k], re);
+  }
   bool contains(const Vec3& x) const;
 
  private:
   long cell_of(const Vec3& x) const;
   template <typename Visit>
-  void for_each_candidate(const std::vector<Vec3>& position, std::size_t i, Visit visit) const;
+  void for_each_candidate(std::size_t i, const Vec3& xi, Visit visit) const;
+  void bin_particles(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
+  bool fill_regions(const std::vector<Vec3>& position);
+  void size_regions(const std::vector<std::size_t>& used);
+  void compute_weights();
 
   int dimension_ = 2;
   double radius_ = 0.0;
   Vec3 origin_ = Vec3::Zero();
   long cells_[3] = {1, 1, 1};
   std::vector<long> cell_start_;
+  std::vector<long> cell_fill_;
   std::vector<int> cell_particles_;
+  std::vector<Vec3> cell_position_;  // positions in cell order: the candidate scan reads memory in sequence
   std::vector<long> particle_cell_;
-  std::vector<std::size_t> offset_;
+  std::vector<std::size_t> begin_, end_;
+  std::vector<std::size_t> region_;  // thread t writes pairs region_[t] .. region_[t + 1] - 1
+  std::vector<std::size_t> used_;    // pairs each region needed in the last fill
   std::vector<int> index_;
   std::vector<double> distance_;
+  const Kernel* kernel_ = nullptr;
+  std::vector<double> weight_radius_;
+  std::vector<std::vector<double>> weight_;  // per cached radius, per pair
 };
 
 }  // namespace mps

@@ -27,7 +27,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
         const double r = neighbours.distance(k);
         if (r >= scale.re || r <= 0.0 || particles.type[j] == ParticleType::lost) continue;
         const Vec3 rij = particles.position[j] - particles.position[i];
-        sum += (kernel.weight(r, scale.re) / (r * r)) * term(i, j, rij);
+        sum += (neighbours.weight(k, kernel, scale.re) / (r * r)) * term(i, j, rij);
       }
     }
     out[i] = factor * sum;

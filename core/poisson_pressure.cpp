@@ -64,7 +64,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
       const int j = nb.neighbour(k);
       const double dist = nb.distance(k);
       if (dist >= lap.re || !p.carries_pressure(j)) continue;
-      const double a = coefficient * context.kernel.weight(dist, lap.re);
+      const double a = coefficient * nb.weight(k, context.kernel, lap.re);
       diagonal += a;
       if (row_of_[j] >= 0) entries.emplace_back(row_of_[j], -a);
     }

@@ -23,6 +23,7 @@ class PoissonPressure final : public PressureFormulation {
                   PoissonOptions options);
   bool evaluates_at_predicted_positions() const override { return options_.at_predicted_positions; }
   PressureStats compute(PressureContext& context) override;
+  bool solves_linear_system() const override { return true; }
 
  private:
   void number_unknowns(const Particles& particles);

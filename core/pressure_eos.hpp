@@ -13,6 +13,7 @@ class PressureEos final : public PressureFormulation {
   explicit PressureEos(double sound_speed) : sound_speed_(sound_speed) {}
   bool evaluates_at_predicted_positions() const override { return true; }
   PressureStats compute(PressureContext& context) override;
+  double sound_speed() const override { return sound_speed_; }
 
  private:
   double sound_speed_;  // c0 [m/s]

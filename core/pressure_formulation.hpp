@@ -35,6 +35,10 @@ class PressureFormulation {
   // true: move particles to r* = r^n + dt u* and search again before the pressure.
   virtual bool evaluates_at_predicted_positions() const = 0;
   virtual PressureStats compute(PressureContext& context) = 0;
+  // c0 of an explicit (equation-of-state) pressure, whose acoustic bound limits dt; 0: none.
+  virtual double sound_speed() const { return 0.0; }
+  // Whether the case's linear solver takes part (summary.json lists it as a model only then).
+  virtual bool solves_linear_system() const { return false; }
 };
 
 }  // namespace mps

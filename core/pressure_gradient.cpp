@@ -47,7 +47,7 @@ void PairwisePressureGradient::accelerate(const Particles& particles, const Neig
       if (r >= scale.re || !particles.carries_pressure(j)) continue;
       const Vec3 rij = particles.position[j] - xi;
       const double f = pair_pressure(p_i, particles.pressure[j], pmin_[i], pmin_[j]);
-      sum += f * kernel.weight(r, scale.re) / (r * r) * rij;
+      sum += f * neighbours.weight(k, kernel, scale.re) / (r * r) * rij;
     }
     const int m = argmin_[i];
     if (partner_term && m != static_cast<int>(i)) {

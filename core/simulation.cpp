@@ -7,6 +7,7 @@
 #include "errors.hpp"
 #include "reference_values.hpp"
 #include "scene_builder.hpp"
+#include "time_step_limits.hpp"
 
 namespace mps {
 
@@ -72,6 +73,8 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
     domain_max_[up] += height;
   }
   neighbours_.configure(domain_min_, domain_max_, re_max, d);
+  // Every operator reads w at one of these radii: the search stores it once per pair.
+  neighbours_.cache_weights(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
     if (!neighbours_.contains(x)) {
       throw InputError(spec_.name + ": geometry.domain: particles of the geometry lie outside the domain box");
@@ -81,6 +84,20 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   neighbours_.build(particles_.position, particles_.type);
   compute_number_density();
   models_.free_surface->flag(particles_, scales_.number_density.n0);
+  warnings_ = time_step_warnings(spec_, particles_, scales_.laplacian, models_.pressure->sound_speed());
+}
+
+std::vector<std::pair<std::string, std::string>> Simulation::active_models() const {
+  const SolverSpec& s = spec_.solver;
+  std::vector<std::pair<std::string, std::string>> models = {
+      {"kernel", s.kernel},       {"gradient", s.gradient}, {"laplacian", s.laplacian},
+      {"pressure", s.pressure},   {"lambda", s.lambda},     {"free_surface", s.free_surface},
+      {"turbulence", models_.turbulence ? s.turbulence : "none"},
+      {"collision", models_.collision ? s.collision : "none"}};
+  if (models_.pressure->solves_linear_system()) {
+    models.emplace_back("linear_solver", s.linear_solver.name + " (" + s.linear_solver.preconditioner + ")");
+  }
+  return models;
 }
 
 long Simulation::steps_to_reach(double t) const {
@@ -97,7 +114,32 @@ std::vector<double> Simulation::output_times() const {
   return times;
 }
 
+double Simulation::next_dt() const {
+  const TimeSpec& time = spec_.time;
+  // The speed at the end of the step: the fastest particle now plus what gravity adds over the
+  // longest step, so that the step's Courant number stays under the target while the flow speeds up.
+  const double speed = stats_.max_speed + spec_.physics.gravity.norm() * time.max_dt;
+  double dt = std::min(time.max_dt, courant_time_step(time.courant, spec_.l0, speed));
+  const double nu = spec_.physics.viscosity;
+  if (nu > 0.0) dt = std::min(dt, scales_.laplacian.lambda / (2.0 * spec_.dimension * nu));
+  const double c0 = models_.pressure->sound_speed();
+  if (c0 > 0.0) dt = std::min(dt, kAcousticCourantWarning * spec_.l0 / c0);
+  return dt;
+}
+
 void Simulation::advance_to(double t, const std::function<void()>& after_step) {
+  if (spec_.time.adaptive) {
+    // Stop at t exactly: the step that would cross it is shortened, and one that would leave
+    // less than a thousandth of a step before it is stretched to it.
+    while (t - stats_.time > 1e-9 * std::max(1.0, t)) {
+      const double dt = next_dt();
+      const bool lands = stats_.time + dt * (1.0 + 1e-3) >= t;
+      step(lands ? t - stats_.time : dt);
+      if (lands) stats_.time = t;
+      if (after_step) after_step();
+    }
+    return;
+  }
   const long target = steps_to_reach(t);
   while (stats_.steps < target) {
     step();
@@ -114,22 +156,25 @@ void Simulation::compute_number_density() {
     double sum = 0.0;
     for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {
       if (particles_.type[neighbours_.neighbour(k)] == ParticleType::lost) continue;
-      sum += kernel.weight(neighbours_.distance(k), re);
+      sum += neighbours_.weight(k, kernel, re);
     }
     particles_.number_density[i] = sum;
   }
 }
 
 // Eq. 32, first half, with eq. 34's turbulent stress: u* = u^n + dt (nu <lap u>^n + g + (1/rho) div tau).
-void Simulation::predict_velocity() {
-  models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, work_);
-  const double dt = spec_.time.dt;
+void Simulation::predict_velocity(double dt) {
+  {
+    PhaseTimer::Scope scope(timer_, "model:laplacian");
+    models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, work_);
+  }
   const double nu = spec_.physics.viscosity;
   const Vec3 g = spec_.physics.gravity;
   const long n = static_cast<long>(particles_.size());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) work_[i] = nu * work_[i] + g;
   if (models_.turbulence) {
+    PhaseTimer::Scope scope(timer_, "model:turbulence");
     models_.turbulence->add_acceleration(particles_, neighbours_, *models_.kernel, scales_, dt, work_);
   }
 #pragma omp parallel for schedule(static)
@@ -163,8 +208,8 @@ void Simulation::check_finite(const char* phase) const {
   }
 }
 
-void Simulation::step() {
-  const double dt = spec_.time.dt;
+void Simulation::step(double step_dt) {
+  const double dt = spec_.time.adaptive ? (step_dt > 0.0 ? step_dt : next_dt()) : spec_.time.dt;
   const double rho = spec_.physics.density;
   const long n = static_cast<long>(particles_.size());
   {
@@ -173,7 +218,7 @@ void Simulation::step() {
   }
   {
     PhaseTimer::Scope scope(timer_, "explicit_terms");
-    predict_velocity();
+    predict_velocity(dt);
   }
   const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
   if (at_predicted) {
@@ -189,23 +234,38 @@ void Simulation::step() {
   }
   if (models_.collision) {
     PhaseTimer::Scope scope(timer_, "collision");
+    PhaseTimer::Scope model_scope(timer_, "model:collision");
     models_.collision->apply(particles_, neighbours_, dt);
     neighbours_.refresh_distances(particles_.position);
   }
   PressureStats pressure_stats;
   {
     PhaseTimer::Scope scope(timer_, "pressure_assembly");
-    compute_number_density();
-    models_.free_surface->flag(particles_, scales_.number_density.n0);
+    {
+      PhaseTimer::Scope model_scope(timer_, "model:kernel");
+      compute_number_density();
+    }
+    {
+      PhaseTimer::Scope model_scope(timer_, "model:free_surface");
+      models_.free_surface->flag(particles_, scales_.number_density.n0);
+    }
+    PhaseTimer::Scope model_scope(timer_, "model:lambda");
     models_.lambda->compute(particles_, neighbours_, *models_.kernel, scales_.laplacian, dt, particles_.velocity,
                             lambda_);
   }
   PressureContext context{particles_, neighbours_, *models_.kernel, scales_, lambda_, particles_.velocity,
                           dt,         rho,         timer_};
-  pressure_stats = models_.pressure->compute(context);
+  {
+    // The linear solver's share is the pressure_solve phase; run_summary takes it out of this one.
+    PhaseTimer::Scope model_scope(timer_, "model:pressure");
+    pressure_stats = models_.pressure->compute(context);
+  }
   {
     PhaseTimer::Scope scope(timer_, "correction");
-    models_.gradient->accelerate(particles_, neighbours_, *models_.kernel, scales_.gradient, rho, work_);
+    {
+      PhaseTimer::Scope model_scope(timer_, "model:gradient");
+      models_.gradient->accelerate(particles_, neighbours_, *models_.kernel, scales_.gradient, rho, work_);
+    }
     double max_speed = 0.0;
     // Eq. 32 second half and eq. 33: u^{n+1} = u* - (dt/rho) grad p; r^{n+1} = r^n + dt u^{n+1}.
 #pragma omp parallel for schedule(static) reduction(max : max_speed)
@@ -221,6 +281,11 @@ void Simulation::step() {
   }
   check_finite("the pressure correction");
   ++stats_.steps;
+  stats_.max_speed = stats_.courant * spec_.l0 / dt;
+  if (spec_.time.adaptive) {
+    stats_.time += dt;
+    stats_.dt = dt;
+  }
   stats_.max_courant = std::max(stats_.max_courant, stats_.courant);
   stats_.solver_iterations_last = pressure_stats.iterations;
   stats_.solver_iterations_total += pressure_stats.iterations;

@@ -26,6 +26,11 @@ struct RunStatistics {
   int solver_iterations_max = 0;
   int solver_iterations_last = 0;
   long particles_lost = 0;   // left the domain box
+  // Adaptive steps (time.adaptive): the time reached and the step that got there; with a fixed
+  // dt, time is steps x dt and these stay 0.
+  double time = 0.0;
+  double dt = 0.0;
+  double max_speed = 0.0;  // of the fluid after the last step
   double mean_solver_iterations() const {
     return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
   }
@@ -58,15 +63,29 @@ class Simulation {
   const ProbeSet& probes() const { return probes_; }
   const RunStatistics& statistics() const { return stats_; }
   const PhaseTimer& timer() const { return timer_; }
-  // Time is step count x dt, so output times are met without drift.
-  double time() const { return static_cast<double>(stats_.steps) * spec_.time.dt; }
+  // The case's dt against the Courant, viscous and acoustic bounds, one line per violation
+  // (time_step_limits.hpp), found when the run was built.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The models this case runs, by catalogue category, and the step time spent in each
+  // (PhaseTimer keys model_time_key(category)); the kernel's is the number density's.
+  std::vector<std::pair<std::string, std::string>> active_models() const;
+  static std::string model_time_key(const std::string& category) { return "model:" + category; }
+  // With a fixed dt, time is step count x dt, so output times are met without drift; adaptive
+  // steps add up their dt and land on each output time exactly (advance_to).
+  double time() const {
+    return spec_.time.adaptive ? stats_.time : static_cast<double>(stats_.steps) * spec_.time.dt;
+  }
   long steps() const { return stats_.steps; }
   Vec3 domain_min() const { return domain_min_; }
   Vec3 domain_max() const { return domain_max_; }
 
-  // Throws SimulationFailure (NaN, Courant number above 1, diverged solve).
-  void step();
-  // Steps until time() reaches t; after_step runs after every step.
+  // Throws SimulationFailure (NaN, Courant number above 1, diverged solve). With time.adaptive
+  // the step is next_dt() long, or dt when given (advance_to shortens it to meet an output time).
+  void step(double dt = 0.0);
+  // The next adaptive step: the case's Courant number at the speed the step may reach, within
+  // max_dt and the viscous and acoustic bounds (time_step_limits.hpp).
+  double next_dt() const;
+  // Steps until time() reaches t; after_step runs after every step. steps_to_reach is for a fixed dt.
   void advance_to(double t, const std::function<void()>& after_step = {});
   // 0, output_interval, 2 output_interval, ... up to and including the end time.
   std::vector<double> output_times() const;
@@ -79,7 +98,7 @@ class Simulation {
 
  private:
   void compute_number_density();
-  void predict_velocity();
+  void predict_velocity(double dt);
   void mark_lost_particles();
   void check_finite(const char* phase) const;
 
@@ -95,6 +114,7 @@ class Simulation {
   std::vector<Vec3> start_position_;  // r^n while the formulation works at r*
   std::vector<Vec3> work_;            // viscous Laplacian, then pressure acceleration
   std::vector<double> lambda_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace mps

@@ -28,7 +28,7 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
       const double r = neighbours.distance(k);
       if (r >= scale.re || !particles.is_fluid(j)) continue;  // no flux through walls
       const double gamma = (eddy_viscosity_[i] + eddy_viscosity_[j]) / (2.0 * sigma);
-      sum += gamma * (field[j] - field[i]) * kernel.weight(r, scale.re);
+      sum += gamma * (field[j] - field[i]) * neighbours.weight(k, kernel, scale.re);
     }
     out[i] = factor * sum;
   }

@@ -17,7 +17,7 @@ void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& 
       const int j = neighbours.neighbour(k);
       const double r = neighbours.distance(k);
       if (r >= scale.re || particles.type[j] == ParticleType::lost) continue;
-      sum += pair_weight(kernel, r, scale.re, d) * (particles.velocity[j] - particles.velocity[i]);
+      sum += pair_weight_of(neighbours, k, kernel, scale.re, d) * (particles.velocity[j] - particles.velocity[i]);
     }
     laplacian[i] = factor_ * sum;
   }
@@ -30,6 +30,11 @@ void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, in
 
 double LaplacianStandard::pair_weight(const Kernel& kernel, double r, double re, int) const {
   return kernel.weight(r, re);
+}
+
+double LaplacianStandard::pair_weight_of(const NeighbourSearch& neighbours, std::size_t k, const Kernel& kernel,
+                                         double re, int) const {
+  return neighbours.weight(k, kernel, re);
 }
 
 void LatticeCalibratedLaplacian::calibrate(const Kernel& kernel, double re, double l0, int dimension) {

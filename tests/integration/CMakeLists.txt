@@ -34,3 +34,8 @@ endforeach()
 set_tests_properties(integration.hydrostatic_2d_pressure_divergence
                      integration.hydrostatic_2d_pressure_mixed_paper_divergence_settings
   PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
+
+# Issue 7: time-step warnings, the adaptive dt, output field selection.
+add_test(NAME integration.time_step_warnings_adaptive_dt_and_output_fields
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/time_step_and_output_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/time_step_and_output)

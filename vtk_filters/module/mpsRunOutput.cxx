@@ -1,5 +1,6 @@
 #include "mpsRunOutput.h"
 
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -102,7 +103,13 @@ void mpsRunOutput::WriteFrame(const mps::Particles& particles, double time) {
   const fs::path target = fs::path(this->Folder) / name.str();
   const fs::path temporary = fs::path(this->Folder) / ("." + name.str() + ".tmp");
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  writer->SetInputData(mpsParticlePolyData(particles));
+  auto frame = mpsParticlePolyData(particles);
+  for (const auto& field : mps::OutputSpec::all_fields()) {
+    if (std::find(this->Fields.begin(), this->Fields.end(), field) == this->Fields.end()) {
+      frame->GetPointData()->RemoveArray(field.c_str());  // not asked for: not written
+    }
+  }
+  writer->SetInputData(frame);
   writer->SetFileName(temporary.c_str());
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mpsFiltersModule.h"
+#include "case_spec.hpp"
 #include "particles.hpp"
 
 class MPSFILTERS_EXPORT mpsRunOutput {
@@ -34,6 +35,8 @@ class MPSFILTERS_EXPORT mpsRunOutput {
   Position CurrentPosition() const { return {this->Frames, this->ProbeBytes}; }
   std::size_t FrameCount() const { return this->Frames.size(); }
   void WriteFrame(const mps::Particles& particles, double time);
+  // The point arrays a frame keeps (case option output.fields); all of them until set.
+  void SetFields(const std::vector<std::string>& fields) { this->Fields = fields; }
   void WriteProbes(double time, const std::vector<double>& values);
   void WriteText(const std::string& name, const std::string& content) const;
   const std::string& Directory() const { return this->Folder; }
@@ -48,6 +51,7 @@ class MPSFILTERS_EXPORT mpsRunOutput {
   FrameList Frames;
   int ProbesFile = -1;  // POSIX descriptor, O_APPEND
   std::uint64_t ProbeBytes = 0;
+  std::vector<std::string> Fields = mps::OutputSpec::all_fields();
 };
 
 #endif

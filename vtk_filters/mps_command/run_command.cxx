@@ -103,6 +103,7 @@ int mps_run(const std::vector<std::string>& args) {
     std::vector<std::string> warnings;
     simulation = mpsBuildSimulation(spec, case_path, warnings);
     for (const auto& w : warnings) std::cerr << "mps: warning: " << w << "\n";
+    for (const auto& w : simulation->warnings()) std::cerr << "mps: warning: " << w << "\n";  // time-step bounds
     if (resume) simulation->restore(resume->state);
   } catch (const mps::InputError& e) {
     std::cerr << "mps: " << e.what() << "\n";
@@ -131,6 +132,7 @@ int mps_run(const std::vector<std::string>& args) {
       output->WriteText("case.json", resolved.dump(2) + "\n");
       std::remove(checkpoint_path(arguments.out).c_str());  // an earlier run's, not this one's
     }
+    output->SetFields(sim.spec().output.fields);
     ProbeSampler probes(sim, *output, resume ? resume->record.sampler : ProbeSampler::Position{});
     CheckpointSchedule schedule(sim.spec().checkpoint, sim.steps());
     const auto checkpoint = [&] {

@@ -24,12 +24,28 @@ nlohmann::json run_summary(const mps::Simulation& simulation, const std::string&
   s["threads"] = omp_get_max_threads();
   double step_time = 0.0;
   nlohmann::json phases = nlohmann::json::object();
-  for (const auto& [name, seconds] : simulation.timer().seconds()) {
+  const auto& timed = simulation.timer().seconds();
+  const auto seconds_of = [&](const std::string& key) {
+    const auto found = timed.find(key);
+    return found == timed.end() ? 0.0 : found->second;
+  };
+  for (const auto& [name, seconds] : timed) {
+    if (name.rfind(mps::Simulation::model_time_key(""), 0) == 0) continue;  // a model's time, within the phases
     phases[name] = seconds;
     step_time += seconds;
   }
   phases["output"] = output_s;
   s["phases_s"] = phases;
+  // The models the case runs and their share of the step time (the pressure's without its linear solve).
+  nlohmann::json models = nlohmann::json::object();
+  for (const auto& [category, name] : simulation.active_models()) {
+    double seconds = category == "linear_solver" ? seconds_of("pressure_solve")
+                                                 : seconds_of(mps::Simulation::model_time_key(category));
+    if (category == "pressure") seconds -= seconds_of("pressure_solve");
+    models[category] = {{"name", name}, {"share_of_step_time", step_time > 0.0 ? seconds / step_time : 0.0}};
+  }
+  s["models"] = models;
+  s["warnings"] = simulation.warnings();
   // All particles (fluid, wall, dummy) take part in every step; the fluid-only rate is given too.
   const double particle_steps = static_cast<double>(p.size()) * static_cast<double>(stats.steps);
   s["particle_steps_per_second"] = step_time > 0.0 ? particle_steps / step_time : 0.0;

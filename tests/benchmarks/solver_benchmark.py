@@ -1,0 +1,103 @@
+"""Solver benchmark (issue 7): the 2D dam break (cases/dam_break_2d, presets paper-divergence and
+paper-original) at l0 = 0.012, 0.006, 0.003 m and a 3D dam break (cases/dam_break_3d) of about
+300,000 particles, each on 1 and 2 threads (OMP_NUM_THREADS). Prints a Markdown table: particles,
+particle-steps per second, time by phase (summary.json phases_s), linear-solver iterations, peak
+memory per particle, the speedup of 2 threads over 1 and the cost per particle-step relative to the
+coarsest run of the same preset and thread count. Not a test: it asserts nothing, and its numbers
+are only as quiet as the machine (the load average is printed with them).
+
+usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
+       [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
+       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d]
+"""
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--mps", default="build/bin/mps")
+parser.add_argument("--end", type=float, default=0.2, help="simulated seconds of each 2D run")
+parser.add_argument("--l0", default="0.012,0.006,0.003", help="2D spacings [m]")
+parser.add_argument("--presets", default="paper-divergence,paper-original")
+parser.add_argument("--threads", default="1,2")
+parser.add_argument("--l0-3d", type=float, default=0.0145, help="3D spacing: 0.0145 m gives about 300,000 particles")
+parser.add_argument("--steps-3d", type=int, default=5, help="steps of the 3D run")
+parser.add_argument("--no-3d", action="store_true")
+args = parser.parse_args()
+
+# The presets' dt (0.0014 s) belongs to l0 = 0.012 m; dt scales with l0 so that the Courant number stays.
+DT_PER_L0 = 0.0014 / 0.012
+PHASES = ["neighbours", "explicit_terms", "pressure_assembly", "pressure_solve", "correction", "collision"]
+
+
+def peak_rss_bytes(command, env):
+    """Runs command and returns (exit code, its own peak resident memory): os.wait4 gives the rusage
+    of that one child, not the maximum over all children as RUSAGE_CHILDREN would."""
+    child = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL)
+    _, status, usage = os.wait4(child.pid, 0)
+    child.returncode = os.waitstatus_to_exitcode(status)
+    return child.returncode, usage.ru_maxrss * 1024  # Linux reports kilobytes
+
+
+def run(case, preset, l0, dt, end, threads):
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    with tempfile.TemporaryDirectory() as out:
+        command = [args.mps, "run", case, "--out", out, "--quiet", "--set", f"l0={l0}", "--set", f"time.dt={dt}",
+                   "--set", f"time.end={end}", "--set", f"time.output_interval={end}"]
+        if preset:
+            command += ["--preset", preset]
+        code, rss = peak_rss_bytes(command, env)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+    if code != 0:
+        print(f"<!-- {case} {preset} l0={l0}: exit {code}, {summary['status']} -->")
+    return summary, rss
+
+
+def baseline_rss():
+    """Peak memory of the program doing nothing (its libraries): subtracted to give memory per particle."""
+    _, rss = peak_rss_bytes([args.mps, "list"], dict(os.environ))
+    return rss
+
+
+runs = []
+for preset in args.presets.split(","):
+    for l0 in (float(x) for x in args.l0.split(",")):
+        runs.append(("cases/dam_break_2d/case.json", preset, l0, DT_PER_L0 * l0, args.end))
+if not args.no_3d:
+    dt3 = DT_PER_L0 * args.l0_3d
+    runs.append(("cases/dam_break_3d/case.json", "", args.l0_3d, dt3, args.steps_3d * dt3))
+
+base = baseline_rss()
+with open("/proc/loadavg") as f:
+    load = " ".join(f.read().split()[:3])
+print(f"mps: {args.mps}; load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
+      f"of `mps list`) / particles\n")
+header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "cost vs coarsest",
+          "speedup 2/1", "solver its mean / max", "bytes/particle"] + [f"{p} [s]" for p in PHASES]
+print("| " + " | ".join(header) + " |")
+print("|" + "---|" * len(header))
+cost_of_coarsest = {}
+rate_one_thread = {}
+for case, preset, l0, dt, end in runs:
+    for threads in (int(t) for t in args.threads.split(",")):
+        s, rss = run(case, preset, l0, dt, end, threads)
+        n = s["particles"]["total"]
+        rate = s["particle_steps_per_second"]
+        cost = 1.0 / rate if rate > 0 else float("nan")
+        key = (case, preset, threads)
+        cost_of_coarsest.setdefault(key, cost)
+        if threads == 1:
+            rate_one_thread[(case, preset, l0)] = rate
+        one = rate_one_thread.get((case, preset, l0))
+        speedup = f"{rate / one:.2f}" if one and threads != 1 else ""
+        its = s["solver_iterations"]
+        name = os.path.basename(os.path.dirname(case))
+        cells = [name, preset or "(case)", f"{l0:g}", str(threads), str(n), str(s["steps"]), f"{rate:.3g}",
+                 f"{cost / cost_of_coarsest[key]:.2f}", speedup, f"{its['mean']:.1f} / {its['max']}",
+                 f"{(rss - base) / n:.0f}"] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
+        print("| " + " | ".join(cells) + " |", flush=True)
+with open("/proc/loadavg") as f:
+    print(f"\nload average after: {' '.join(f.read().split()[:3])}")
