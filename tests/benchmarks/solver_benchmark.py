@@ -8,7 +8,7 @@ are only as quiet as the machine (the load average is printed with them).
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
-       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d]
+       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive]
 """
 import argparse
 import json
@@ -25,6 +25,8 @@ parser.add_argument("--threads", default="1,2")
 parser.add_argument("--l0-3d", type=float, default=0.0145, help="3D spacing: 0.0145 m gives about 300,000 particles")
 parser.add_argument("--steps-3d", type=int, default=5, help="steps of the 3D run")
 parser.add_argument("--no-3d", action="store_true")
+parser.add_argument("--wait-policy", default="", help="OMP_WAIT_POLICY of the runs (passive: threads sleep at "
+                    "barriers; on a machine shared with other jobs, spinning threads wait for a time slice)")
 args = parser.parse_args()
 
 # The presets' dt (0.0014 s) belongs to l0 = 0.012 m; dt scales with l0 so that the Courant number stays.
@@ -43,6 +45,8 @@ def peak_rss_bytes(command, env):
 
 def run(case, preset, l0, dt, end, threads):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    if args.wait_policy:
+        env["OMP_WAIT_POLICY"] = args.wait_policy
     with tempfile.TemporaryDirectory() as out:
         command = [args.mps, "run", case, "--out", out, "--quiet", "--set", f"l0={l0}", "--set", f"time.dt={dt}",
                    "--set", f"time.end={end}", "--set", f"time.output_interval={end}"]
@@ -73,7 +77,8 @@ if not args.no_3d:
 base = baseline_rss()
 with open("/proc/loadavg") as f:
     load = " ".join(f.read().split()[:3])
-print(f"mps: {args.mps}; load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
+print(f"mps: {args.mps}; OMP_WAIT_POLICY={args.wait_policy or os.environ.get('OMP_WAIT_POLICY', '(unset)')}; "
+      f"load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
       f"of `mps list`) / particles\n")
 header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "cost vs coarsest",
           "speedup 2/1", "solver its mean / max", "bytes/particle"] + [f"{p} [s]" for p in PHASES]
