@@ -38,11 +38,11 @@ add_library(mps_core
   lattice_scene.cpp
   scene_builder.cpp
   simulation.cpp
+  simulation_state.cpp
   time_step_limits.cpp
   turbulence_k_epsilon.cpp
   turbulence_sps_les.cpp
   velocity_operators.cpp
-  simulation_state.cpp
   viscous_laplacian.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
