@@ -54,7 +54,7 @@ def preset_dt(mps, name):
 
 def run(mps, case, out, preset, overrides, label):
     """One mps run; returns its summary. The dt of a preset is scaled with l0 (same Courant number)."""
-    command = [mps, "run", case, "--out", out, "--preset", preset, "--quiet"]
+    command = [mps, "run", case, "--out", out, "--preset", preset]  # its progress line shows
     for key, value in overrides.items():
         command += ["--set", f"{key}={value}"]
     print(f"[study] {label}: {' '.join(command)}", flush=True)
