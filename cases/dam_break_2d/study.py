@@ -25,7 +25,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(HERE))
 import dam_break_metrics as metrics  # noqa: E402
+from run_folder import frames, read_frame  # noqa: E402
 
 REFERENCE = os.path.join(HERE, "..", "..", "..", "shared", "reference")
 PRESETS = ["paper-original", "paper-divergence", "paper-wc"]
@@ -66,24 +68,6 @@ def run(mps, case, out, preset, overrides, label):
     if done.returncode == 2:
         sys.exit(f"study: {label}: the case was refused")
     return summary
-
-
-def frames(out):
-    import xml.etree.ElementTree as ET
-    index = ET.parse(os.path.join(out, "particles.pvd")).getroot().find("Collection")
-    return [(float(d.get("timestep")), os.path.join(out, d.get("file"))) for d in index.findall("DataSet")]
-
-
-def read_frame(path):
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    pd = data.GetPointData()
-    return vtk_to_numpy(data.GetPoints().GetData()), {
-        pd.GetArrayName(k): vtk_to_numpy(pd.GetArray(k)) for k in range(pd.GetNumberOfArrays())}
 
 
 def probe_series(out, column):

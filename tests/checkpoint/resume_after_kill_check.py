@@ -17,11 +17,9 @@ import time
 import xml.etree.ElementTree as ET
 
 import numpy
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "integration"))
-from run_case import Checks  # noqa: E402
+from run_case import Checks, read_frame  # noqa: E402
 
 mps, case, work = sys.argv[1:4]
 rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else time.time_ns())
@@ -52,14 +50,8 @@ def frames(out):
 
 
 def frame_arrays(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    point_data = data.GetPointData()
-    arrays = {point_data.GetArrayName(k): vtk_to_numpy(point_data.GetArray(k))
-              for k in range(point_data.GetNumberOfArrays())}
-    arrays["points"] = vtk_to_numpy(data.GetPoints().GetData())
+    points, arrays = read_frame(path)
+    arrays["points"] = points
     return arrays
 
 

@@ -6,8 +6,8 @@ import shutil
 import subprocess
 import sys
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases"))
+from run_folder import frames, read_frame  # noqa: E402
 
 
 def run_mps(mps, case, out, *extra):
@@ -36,16 +36,7 @@ def time_average(times, values, start):
 
 def last_frame(out):
     """Points and point arrays of the last frame listed in particles.pvd."""
-    import xml.etree.ElementTree as ET
-    index = ET.parse(os.path.join(out, "particles.pvd")).getroot()
-    last = index.find("Collection").findall("DataSet")[-1].get("file")
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(os.path.join(out, last))
-    reader.Update()
-    data = reader.GetOutput()
-    arrays = {data.GetPointData().GetArrayName(k): vtk_to_numpy(data.GetPointData().GetArray(k))
-              for k in range(data.GetPointData().GetNumberOfArrays())}
-    return vtk_to_numpy(data.GetPoints().GetData()), arrays
+    return read_frame(frames(out)[-1][1])
 
 
 class Checks:
