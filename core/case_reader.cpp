@@ -164,13 +164,18 @@ void read_region_of_interest(JsonFields& geometry, CaseSpec& spec) {
   box.finish();
 }
 
+// A shape's wall_layers (1-8, default 2) and dummy_layers (0-8, default 2).
+void read_layers(JsonFields& shape, int& wall_layers, int& dummy_layers) {
+  constexpr int kMaxLayers = 8;
+  wall_layers = shape.integer("wall_layers", 2, 1, kMaxLayers);
+  dummy_layers = shape.integer("dummy_layers", 2, 0, kMaxLayers);
+}
+
 void read_mesh_shapes(JsonFields& geometry, CaseSpec& spec, const std::string& case_file) {
-  const int max_layers = 8;
   for (auto& s : geometry.objects("solids")) {
     MeshSolidSpec solid;
     solid.shape = read_shape_source(s, spec.dimension, case_file);
-    solid.wall_layers = s.integer("wall_layers", 2, 1, max_layers);
-    solid.dummy_layers = s.integer("dummy_layers", 2, 0, max_layers);
+    read_layers(s, solid.wall_layers, solid.dummy_layers);
     s.finish();
     spec.mesh_solids.push_back(solid);
   }
@@ -185,12 +190,10 @@ void read_mesh_shapes(JsonFields& geometry, CaseSpec& spec, const std::string& c
 
 void read_geometry(JsonFields geometry, CaseSpec& spec, const std::string& case_file) {
   const int d = spec.dimension;
-  const int max_layers = 8;
   for (auto& t : geometry.objects("tanks")) {
     TankSpec tank;
     read_box(t, d, tank.min, tank.max);
-    tank.wall_layers = t.integer("wall_layers", 2, 1, max_layers);
-    tank.dummy_layers = t.integer("dummy_layers", 2, 0, max_layers);
+    read_layers(t, tank.wall_layers, tank.dummy_layers);
     tank.open_top = t.boolean("open_top", true);
     t.finish();
     spec.tanks.push_back(tank);
@@ -198,8 +201,7 @@ void read_geometry(JsonFields geometry, CaseSpec& spec, const std::string& case_
   for (auto& s : geometry.objects("solid_boxes")) {
     SolidBoxSpec box;
     read_box(s, d, box.min, box.max);
-    box.wall_layers = s.integer("wall_layers", 2, 1, max_layers);
-    box.dummy_layers = s.integer("dummy_layers", 2, 0, max_layers);
+    read_layers(s, box.wall_layers, box.dummy_layers);
     s.finish();
     spec.solid_boxes.push_back(box);
   }
