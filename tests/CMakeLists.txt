@@ -1,5 +1,6 @@
 # Tests mirror the layers: core/ (GoogleTest unit tests of the solver),
-# integration/ (the mps command on real cases), pvpython/ (the VTK layer in ParaView).
+# integration/ (the mps command on real cases), pvpython/ (the VTK layer in ParaView),
+# validation/ (studies against experiments).
 find_package(GTest REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
@@ -14,3 +15,4 @@ add_subdirectory(checkpoint)
 add_subdirectory(hostile_input)
 add_subdirectory(fuzz)
 add_subdirectory(pvpython)
+add_subdirectory(validation)

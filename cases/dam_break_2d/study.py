@@ -157,7 +157,8 @@ def main():
         surge_out = os.path.join(a.out, "runs", f"surge_front_{preset}")
         surge = run(a.mps, os.path.join(HERE, "..", "surge_front_2d", "case.json"), surge_out, preset,
                     {"l0": surge_l0, "time.dt": dt * surge_l0 / a.l0}, a.settings, f"surge front {preset}")
-        entry = {"status": s["status"], "l0": s["l0"], "dt": s["dt"], "wall_time_s": s["wall_time_s"],
+        entry = {"status": s["status"], "simulated_tstar": s["simulated_time_s"] * math.sqrt(G / H),
+                 "l0": s["l0"], "dt": s["dt"], "wall_time_s": s["wall_time_s"],
                  "particle_steps_per_second": s["particle_steps_per_second"], "max_courant": s["max_courant"],
                  "solver_iterations": s["solver_iterations"], "surge_status": surge["status"],
                  "dt_factor": a.dt_factor, "set": a.settings}
