@@ -19,7 +19,6 @@ void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, 
     cells_[a] = (a < dimension) ? std::max(1L, static_cast<long>(std::ceil(extent / radius))) : 1L;
   }
   cell_start_.assign(static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2] + 1), 0);
-  cell_fill_.resize(cell_start_.size() - 1);
 }
 
 void NeighbourSearch::cache_weights(const Kernel& kernel, const std::vector<double>& radii) {
@@ -75,24 +74,46 @@ void NeighbourSearch::for_each_candidate(std::size_t i, const Vec3& xi, Visit vi
   }
 }
 
+// Counting sort of particles by cell, on the threads: thread t counts and places the contiguous block
+// t of particles, its slots in each cell after those of the blocks before it, so the particles of a
+// cell stay in index order (the order of a one-thread sort: the pair list is the same on any count).
 void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
-  const std::size_t n = position.size();
-  particle_cell_.resize(n);
-  std::fill(cell_start_.begin(), cell_start_.end(), 0);
-  // Counting sort of particles by cell: particles of one cell are contiguous, in index order.
-  for (std::size_t i = 0; i < n; ++i) {
-    particle_cell_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]);
-    if (particle_cell_[i] >= 0) ++cell_start_[particle_cell_[i] + 1];
-  }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_particles_.resize(static_cast<std::size_t>(cell_start_.back()));
-  cell_position_.resize(cell_particles_.size());
-  std::copy(cell_start_.begin(), cell_start_.end() - 1, cell_fill_.begin());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (particle_cell_[i] < 0) continue;
-    const long slot = cell_fill_[particle_cell_[i]]++;
-    cell_particles_[slot] = static_cast<int>(i);
-    cell_position_[slot] = position[i];
+  const long n = static_cast<long>(position.size());
+  const long cells = static_cast<long>(cell_start_.size()) - 1;
+  const long threads = omp_get_max_threads();
+  particle_cell_.resize(static_cast<std::size_t>(n));
+  block_slot_.assign(static_cast<std::size_t>(threads * cells), 0);
+#pragma omp parallel num_threads(static_cast<int>(threads))
+  {
+    const long t = omp_get_thread_num();
+    const long first = n * t / threads, last = n * (t + 1) / threads;
+    long* slot = block_slot_.data() + t * cells;
+    for (long i = first; i < last; ++i) {
+      particle_cell_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]);
+      if (particle_cell_[i] >= 0) ++slot[particle_cell_[i]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      long next = 0;
+      for (long c = 0; c < cells; ++c) {
+        cell_start_[c] = next;
+        for (long b = 0; b < threads; ++b) {
+          const long count = block_slot_[b * cells + c];
+          block_slot_[b * cells + c] = next;
+          next += count;
+        }
+      }
+      cell_start_[cells] = next;
+      cell_particles_.resize(static_cast<std::size_t>(next));
+      cell_position_.resize(static_cast<std::size_t>(next));
+    }
+    for (long i = first; i < last; ++i) {
+      if (particle_cell_[i] < 0) continue;
+      const long k = slot[particle_cell_[i]]++;
+      cell_particles_[k] = static_cast<int>(i);
+      cell_position_[k] = position[i];
+    }
   }
 }
 
@@ -164,6 +185,7 @@ void NeighbourSearch::release_binning() {
   std::vector<int>().swap(cell_particles_);
   std::vector<Vec3>().swap(cell_position_);
   std::vector<long>().swap(particle_cell_);
+  std::vector<long>().swap(block_slot_);
 }
 
 void NeighbourSearch::refresh(const std::vector<Vec3>& position) {

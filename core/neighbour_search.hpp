@@ -57,7 +57,7 @@ class NeighbourSearch {
   Vec3 origin_ = Vec3::Zero();
   long cells_[3] = {1, 1, 1};
   std::vector<long> cell_start_;
-  std::vector<long> cell_fill_;
+  std::vector<long> block_slot_;  // binning: per thread's block of particles and cell, its next slot
   std::vector<int> cell_particles_;
   std::vector<Vec3> cell_position_;  // positions in cell order: the candidate scan reads memory in sequence
   std::vector<long> particle_cell_;
