@@ -213,7 +213,11 @@ const Registry<WallPressure>& wall_pressures() {
       {{"solved", "the wall particles' own Poisson rows (or eos)",
         [](const ModelContext&) { return std::unique_ptr<WallPressure>(); }},
        {"hydrostatic", "Adami et al. 2012 eq. 27, wall at rest: sum_f w (p_f + rho g.(r_w - r_f)) / sum_f w, not clipped",
-        [](const ModelContext&) { return std::make_unique<WallPressureHydrostatic>(); }}}};
+        [](const ModelContext&) { return std::make_unique<WallPressureHydrostatic>(); }},
+       {"hydrostatic_poisson",
+        "hydrostatic, and the same continuation in the Poisson equation: wall rows sum_f a_wf (p_w - p_f) = "
+        "sum_f a_wf rho g.(r_w - r_f) over the fluid neighbours, the walls' u* = u_w + dt g in the source",
+        [](const ModelContext&) { return std::make_unique<WallPressureHydrostatic>(true); }}}};
   return r;
 }
 

@@ -9,15 +9,44 @@
 
 namespace mps {
 
+namespace {
+
+// A wall particle whose row continues the fluid's field (the header's second paragraph).
+bool continues_fluid(const PressureContext& context, std::size_t i) {
+  return context.walls_continue_fluid && context.particles.type[i] == ParticleType::wall;
+}
+
+// Whether j enters row i: fluid and wall particles; a wall row that continues the fluid, the fluid.
+bool couples(const PressureContext& context, std::size_t i, int j) {
+  return context.particles.is_fluid(j) ||
+         (context.particles.type[j] == ParticleType::wall && !continues_fluid(context, i));
+}
+
+bool has_fluid_neighbour(const PressureContext& context, std::size_t i) {
+  const NeighbourSearch& nb = context.neighbours;
+  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    if (context.particles.is_fluid(nb.neighbour(k)) &&
+        nb.within(context.particles.position, i, k, context.scales.laplacian.re)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 PoissonPressure::PoissonPressure(std::unique_ptr<PoissonSource> source, std::unique_ptr<LinearSolver> solver,
                                  PoissonOptions options)
     : source_(std::move(source)), solver_(std::move(solver)), options_(options) {}
 
-void PoissonPressure::number_unknowns(const Particles& particles) {
+void PoissonPressure::number_unknowns(const PressureContext& context) {
+  const Particles& particles = context.particles;
   row_of_.assign(particles.size(), -1);
   int rows = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (particles.carries_pressure(i) && !particles.free_surface[i]) row_of_[i] = rows++;
+    const bool unknown = continues_fluid(context, i) ? has_fluid_neighbour(context, i)
+                                                     : particles.carries_pressure(i) && !particles.free_surface[i];
+    if (unknown) row_of_[i] = rows++;
   }
   // Allocated anew when they grow (the old contents are overwritten anyway), with 1/32 room.
   resize_discarding(particle_of_row_, rows, rows / 32);
@@ -31,7 +60,8 @@ void PoissonPressure::number_unknowns(const Particles& particles) {
 
 // Row i, scaled by lambda_i rho so that the matrix is symmetric even with a per-particle
 // lambda (eq. 30): sum_j (2d w_ij/n0)(p_i - p_j) + lambda_i rho alpha/dt^2 p_i = -lambda_i S_i.
-// Dirichlet neighbours drop their column and keep their share of the diagonal.
+// Dirichlet neighbours drop their column and keep their share of the diagonal. The rows of walls
+// that continue the fluid: the header.
 void PoissonPressure::assemble(const PressureContext& context) {
   const Particles& p = context.particles;
   const NeighbourSearch& nb = context.neighbours;
@@ -47,7 +77,8 @@ void PoissonPressure::assemble(const PressureContext& context) {
     const int i = particle_of_row_[r];
     int count = 1;
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
-      if (row_of_[nb.neighbour(k)] >= 0 && nb.within(p.position, i, k, lap.re)) ++count;
+      const int j = nb.neighbour(k);
+      if (row_of_[j] >= 0 && couples(context, i, j) && nb.within(p.position, i, k, lap.re)) ++count;
     }
     row_length[r + 1] = count;
   }
@@ -73,13 +104,16 @@ void PoissonPressure::assemble(const PressureContext& context) {
     int* columns = matrix_.innerIndexPtr() + row_length[r];
     double* values = matrix_.valuePtr() + row_length[r];
     entries.clear();
-    double diagonal = context.lambda[i] * compressibility;
+    const bool continuation = continues_fluid(context, i);
+    double diagonal = continuation ? 0.0 : context.lambda[i] * compressibility;
+    double rhs = continuation ? 0.0 : -context.lambda[i] * source_values_[i];
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const int j = nb.neighbour(k);
-      if (!p.carries_pressure(j) || !nb.within(p.position, i, k, lap.re)) continue;
+      if (!couples(context, i, j) || !nb.within(p.position, i, k, lap.re)) continue;
       const double a = coefficient * nb.weight(p.position, i, k, context.kernel, lap.re);
       diagonal += a;
       if (row_of_[j] >= 0) entries.emplace_back(row_of_[j], -a);
+      if (continuation) rhs += a * context.density * context.gravity.dot(p.position[i] - p.position[j]);
     }
     entries.emplace_back(static_cast<int>(r), diagonal);
     std::sort(entries.begin(), entries.end());
@@ -87,17 +121,28 @@ void PoissonPressure::assemble(const PressureContext& context) {
       columns[e] = entries[e].first;
       values[e] = entries[e].second;
     }
-    rhs_[r] = -context.lambda[i] * source_values_[i];
+    rhs_[r] = rhs;
   }
   }
+}
+
+PressureContext PoissonPressure::source_context(const PressureContext& context) {
+  if (!context.walls_continue_fluid) return context;
+  source_velocity_ = context.velocity;
+  for (std::size_t i = 0; i < source_velocity_.size(); ++i) {
+    if (context.particles.type[i] == ParticleType::wall) source_velocity_[i] += context.dt * context.gravity;
+  }
+  return PressureContext{context.particles, context.neighbours, context.kernel, context.scales, context.lambda,
+                         source_velocity_,  context.dt,         context.density, context.timer, context.gravity,
+                         context.walls_continue_fluid};
 }
 
 PressureStats PoissonPressure::compute(PressureContext& context) {
   Particles& p = context.particles;
   {
     PhaseTimer::Scope scope(context.timer, "pressure_assembly");
-    number_unknowns(p);
-    source_->compute(context, source_values_);
+    number_unknowns(context);
+    source_->compute(source_context(context), source_values_);
     assemble(context);
     solution_.resize(static_cast<long>(particle_of_row_.size()));
     for (std::size_t r = 0; r < particle_of_row_.size(); ++r) {

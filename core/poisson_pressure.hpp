@@ -1,6 +1,16 @@
 // The implicit pressure of the PPE family: assemble the Laplacian of eq. 14 over
 // fluid and wall particles, Dirichlet p = 0 on the free surface (eq. 31), solve,
 // and clip negative pressure (EQUATIONS.md section C).
+//
+// Walls that continue the fluid's field (PressureContext::walls_continue_fluid, wall_pressure.hpp):
+// a wall particle's row is then the hydrostatic continuation that the gradient will read,
+// sum_f a_wf (p_w - p_f) = sum_f a_wf rho g.(r_w - r_f) over its fluid neighbours f (a_wf the
+// Laplacian's coefficient; a wall without fluid neighbours has no row and reads 0), whatever the
+// free-surface rule says of the wall. Since a_wf = a_fw the matrix stays symmetric. The hydrostatic
+// field is then the solution on the still lattice only if the source reads no compression at the
+// wall, so the walls' predicted velocity in it is u_w + dt g: the velocity that the continued field's
+// gradient, rho g, takes back to u_w (the fluid's u* = u + dt g there). A fluid particle moving
+// into the wall still reads as compression.
 #pragma once
 #include <memory>
 
@@ -26,8 +36,10 @@ class PoissonPressure final : public PressureFormulation {
   bool solves_linear_system() const override { return true; }
 
  private:
-  void number_unknowns(const Particles& particles);
+  void number_unknowns(const PressureContext& context);
   void assemble(const PressureContext& context);
+  // The context whose source sees the walls' predicted velocity (walls_continue_fluid), else context.
+  PressureContext source_context(const PressureContext& context);
 
   std::unique_ptr<PoissonSource> source_;
   std::unique_ptr<LinearSolver> solver_;
@@ -37,6 +49,7 @@ class PoissonPressure final : public PressureFormulation {
   std::vector<int> particle_of_row_;
   std::vector<Vec3> row_position_;  // for solvers that group unknowns by place
   std::vector<double> source_values_;
+  std::vector<Vec3> source_velocity_;  // u*, the walls' u_w + dt g (walls_continue_fluid)
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;

@@ -21,6 +21,9 @@ struct PressureContext {
   double dt = 0.0;
   double density = 0.0;
   PhaseTimer& timer;
+  Vec3 gravity = Vec3::Zero();        // the step's (ramped) g
+  // WallPressure::continues_into_poisson: the walls' Poisson rows continue the fluid's field.
+  bool walls_continue_fluid = false;
 };
 
 struct PressureStats {

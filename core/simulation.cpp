@@ -278,7 +278,8 @@ void Simulation::step(double step_dt) {
                             lambda_);
   }
   PressureContext context{particles_, neighbours_, *models_.kernel, scales_, lambda_, particles_.velocity,
-                          dt,         rho,         timer_};
+                          dt,         rho,         timer_, gravity(),
+                          models_.wall_pressure && models_.wall_pressure->continues_into_poisson()};
   {
     // The linear solver's share is the pressure_solve phase; run_summary takes it out of this one.
     PhaseTimer::Scope model_scope(timer_, "model:pressure");

@@ -20,6 +20,8 @@ class WallPressure {
   // Rewrites the pressure of the wall particles from the fluid's pressure at the step's positions.
   virtual void apply(Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                      const OperatorScale& scale, double density, const Vec3& gravity) const = 0;
+  // Whether the pressure Poisson equation's wall rows are this continuation too (PoissonPressure).
+  virtual bool continues_into_poisson() const { return false; }
 };
 
 // p_w = sum_f w_wf (p_f + rho g . (r_w - r_f)) / sum_f w_wf over the fluid neighbours within the
@@ -27,12 +29,22 @@ class WallPressure {
 // clipped at zero: above the free surface it continues the field below zero, so that the wall
 // particles there do not read as a kink in it (clipped, a surface particle at a side wall is pushed
 // into the fluid). A wall particle without fluid neighbours reads 0.
+//
+// in_poisson = false ("hydrostatic"): only the gradient reads it; the Poisson equation keeps the walls'
+// own rows, flat inside the wall (no dummy share), so the fluid's pressure that it solves for is not the
+// one whose continuation the gradient then sees: measured in the still tank (README), the floor-corner
+// particles drift into the corner at a steady 7 mm/s from the first step (standard_corrected, divergence,
+// gamma 0). in_poisson = true ("hydrostatic_poisson"): the Poisson equation's wall rows are the same
+// continuation, so that the hydrostatic field is its solution on the still lattice (poisson_pressure.hpp).
 class WallPressureHydrostatic final : public WallPressure {
  public:
+  explicit WallPressureHydrostatic(bool in_poisson = false) : in_poisson_(in_poisson) {}
   void apply(Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel, const OperatorScale& scale,
              double density, const Vec3& gravity) const override;
+  bool continues_into_poisson() const override { return in_poisson_; }
 
  private:
+  bool in_poisson_;
   mutable std::vector<double> extrapolated_;
 };
 
