@@ -3,8 +3,10 @@
 fluid particle count is conserved. Each probe with a wall normal (a side-wall or
 floor probe with a sensor face) reads the hydrostatic pressure of the water above
 its wall particle, rho g (h - y), within one l0 of head, h the settled surface.
+With --still FRACTION: the water stays still, the fastest fluid particle of any step (summary.json's
+max_courant l0 / dt) under FRACTION sqrt(g H).
 
-usage: pvpython hydrostatic_check.py MPS CASE OUT TOLERANCE [--set k=v ...] [--preset NAME]
+usage: pvpython hydrostatic_check.py MPS CASE OUT TOLERANCE [--still FRACTION] [--set k=v ...] [--preset NAME]
 """
 import json
 import sys
@@ -15,6 +17,9 @@ from run_case import Checks, frames, last_frame, probe_history, read_frame, run_
 
 mps, case, out, tolerance = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
 extra = sys.argv[5:]
+still = None
+if extra[:1] == ["--still"]:
+    still, extra = float(extra[1]), extra[2:]
 with open(case) as f:
     spec = json.load(f)
 for flag, item in zip(extra[0::2], extra[1::2]):  # mps run options; of --set k=v, the ones this check must know
@@ -112,4 +117,8 @@ checks.expect(bool(inside[fluid].all()),
               f"no fluid particle beyond the first wall layer ({int((~inside[fluid]).sum())} beyond)")
 speed = np.linalg.norm(arrays["velocity"][fluid], axis=1).max()
 print(f"largest fluid speed at the end: {speed:.4f} m/s ({speed / np.sqrt(g * depth):.4f} sqrt(gH))")
+if still is not None:
+    fastest = s["max_courant"] * s["l0"] / s["dt"]
+    print(f"largest fluid speed of any step: {fastest:.4f} m/s ({fastest / np.sqrt(g * depth):.4f} sqrt(gH))")
+    checks.expect(fastest < still * np.sqrt(g * depth), f"the fastest particle of any step under {still} sqrt(gH)")
 checks.finish()
