@@ -1,6 +1,9 @@
 """Stability limits (issue 7): for each formulation and spacing, the largest stable dt of the coarse
-dam break (cases/dam_break_2d/case_small.json) run to just after the impact on the far wall, found by
+dam break (cases/dam_break_2d/case_small.json) run over the dam break's whole validation window, to
+t* = t sqrt(g / H) = 7.5 (1.85 s for H = 0.6 m; the case file's own time.end is overridden), found by
 bisection on the Courant number C = dt U / l0, U = sqrt(2 g H) (the column's free-fall speed).
+The window's end, not the first impact on the far wall (~0.6 s): runs at limits found to 0.9 s blew up
+in the plunging second impact, at t = 1.34-1.78 s (README, 'Speed against accuracy', at d34c16e).
 
 A run is stable when all of these hold:
 - it completes: exit code 0, summary.json status "completed" (no NaN, no Courant number above 2,
@@ -20,7 +23,7 @@ alternates from one dt to the next (README, 'Stability limits'), and lo is one p
 (largest stable dt against l0, and as C). Not a test; its costs are those of a shared machine.
 
 usage: /usr/bin/python3 tests/benchmarks/stability_limits.py [--mps build/bin/mps]
-       [--formulations paper-original,...] [--l0 0.04,0.03,0.024] [--end 0.9] [--out results/stability]
+       [--formulations paper-original,...] [--l0 0.04,0.03,0.024] [--end 1.855] [--out results/stability]
 """
 import argparse
 import csv
@@ -58,6 +61,7 @@ TANK_MIN, TANK_MAX = case["geometry"]["tanks"][0]["min"], case["geometry"]["tank
 FLUID_MIN, FLUID_MAX = case["geometry"]["fluid_boxes"][0]["min"], case["geometry"]["fluid_boxes"][0]["max"]
 H = FLUID_MAX[1] - FLUID_MIN[1]
 U = math.sqrt(2.0 * G * H)
+END_OF_WINDOW = 7.5 * math.sqrt(H / G)  # t* = 7.5, the end of the dam break's validation window (Buchner 2002)
 P_BOUND = PRESSURE_HEAD_MARGIN * RHO * G * H + RHO * SOUND_SPEED_WATER * U
 
 
@@ -66,7 +70,9 @@ def parse_arguments():
     parser.add_argument("--mps", default="build/bin/mps")
     parser.add_argument("--formulations", default=",".join(FORMULATIONS), help="names of: " + ", ".join(FORMULATIONS))
     parser.add_argument("--l0", default="0.04,0.03,0.024", help="spacings [m]")
-    parser.add_argument("--end", type=float, default=0.9, help="simulated seconds (the impact on the far wall is at ~0.6 s)")
+    parser.add_argument("--end", type=float, default=END_OF_WINDOW,
+                        help=f"simulated seconds (default t* = 7.5, {END_OF_WINDOW:.3f} s: the validation window's end, "
+                             "past the plunging second impact where runs blow up; the first impact is at ~0.6 s)")
     parser.add_argument("--courant", default="0.025,1.6", help="bisection bracket of C = dt U / l0")
     parser.add_argument("--precision", type=float, default=1.1, help="stop when hi / lo is at most this")
     parser.add_argument("--frame-interval", type=float, default=0.02, help="s between the frames checked")
@@ -197,7 +203,7 @@ def plot(args, rows, path):
     for ax in (ax_dt, ax_c):
         ax.grid(True, alpha=0.3)
     ax_dt.legend(fontsize=8)
-    fig.suptitle(f"Dam break (case_small.json) to t = {args.end} s: largest stable dt by bisection "
+    fig.suptitle(f"Dam break (case_small.json) to t = {args.end:.3f} s: largest stable dt by bisection "
                  f"(within {round(100 * (args.precision - 1))} %)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
