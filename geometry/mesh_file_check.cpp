@@ -189,6 +189,7 @@ class OffCheck {
         line_ = std::move(rest_of_header_line_);
         rest_of_header_line_.clear();
       }
+      raw_line_ = line_;
       line_ = line_.substr(0, line_.find('#'));
       if (line_.find_first_not_of(" \t\r") != std::string::npos) return true;
     }
@@ -198,6 +199,7 @@ class OffCheck {
   void read_header() {
     std::vector<std::string> tokens;
     while (tokens.size() < 4 && next_line()) {
+      if (tokens.empty()) check_keyword_ends();
       std::istringstream words(line_);
       for (std::string w; tokens.size() < 4 && words >> w;) tokens.push_back(w);
       const auto end_of_counts = words.tellg();
@@ -221,6 +223,16 @@ class OffCheck {
         refuse(path_, "header", "announces " + tokens[k + 1] + (k == 0 ? " vertices" : " faces") + ", more than its " +
                                     std::to_string(size_) + " bytes can hold (truncated or a huge count)");
       }
+    }
+  }
+
+  // CGAL reads the keyword's letters and drops the character after them unread: "OFF#3 1 0" gives
+  // it 3 vertices and 1 face where a comment starts for this check (found by fuzzing).
+  void check_keyword_ends() const {
+    const std::size_t start = raw_line_.find_first_not_of(" \t\r");
+    const std::size_t after = raw_line_.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789", start);
+    if (after != std::string::npos && raw_line_.find_first_of(" \t\r", after) != after) {
+      refuse(path_, "line " + std::to_string(number_), "the keyword must be followed by a space or the end of the line");
     }
   }
 
@@ -252,6 +264,7 @@ class OffCheck {
   std::ifstream& in_;
   std::uintmax_t size_;
   std::string line_;
+  std::string raw_line_;  // line_ before its comment was cut
   std::string rest_of_header_line_;
   int number_ = 0;
   double counts_[3] = {0, 0, 0};

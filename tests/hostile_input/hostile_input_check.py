@@ -58,6 +58,7 @@ expected = {
     "mesh_off_face_on_the_header_line.off": "line 2: a face announces 2000000000000 corners",  # CGAL: UB (fuzzing)
     "mesh_off_texture_variant.off": "not a plain ASCII OFF file",  # CGAL read past the line (fuzzing)
     "mesh_off_huge_index.off": "a face names vertex 3.33333333333333e+19 of 3",  # CGAL: UB cast (fuzzing)
+    "mesh_off_keyword_then_comment.off": "the keyword must be followed by a space",  # CGAL: 3 vertices, UB cast (fuzzing)
     "mesh_obj_bad_index.obj": "obj",
     "mesh_obj_infinite.obj": "obj",
     "mesh_obj_garbage.obj": "obj",
