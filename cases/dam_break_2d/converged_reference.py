@@ -20,9 +20,7 @@ import numpy as np
 
 import dam_break_metrics as metrics
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REFERENCE = os.path.join(HERE, "..", "..", "..", "shared", "reference", "buchner_2002_P1.csv")
-H, G, RHO = 0.6, 9.81, 1000.0
+H, G, RHO = metrics.H, metrics.G, metrics.RHO
 SENSOR_HEIGHT_MM = {"P1": 6, "P2": 30, "P3": 60, "P4": 160}
 
 
@@ -48,7 +46,7 @@ def row(label, probe, tstar, pstar, experiment):
 
 def main():
     folder = sys.argv[1]
-    experiment = metrics.read_reference(REFERENCE)
+    experiment = metrics.read_reference(metrics.BUCHNER_P1)
     print("| solver | sensor (height) | arrival t* (error) | plateau p* (error) |")
     print("|---|---|---|---|")
     for method in ("wcsph", "edac"):

@@ -5,8 +5,13 @@ surge front on Koshizuka & Oka's: T = t sqrt(2g/L), Z = x/L.
 """
 import csv
 import math
+import os
 
 import numpy as np
+
+H, G, RHO = 0.6, 9.81, 1000.0  # column height, gravity, density of case.json: t* and p* scales
+REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "reference")
+BUCHNER_P1 = os.path.join(REFERENCE, "buchner_2002_P1.csv")
 
 # The experiment's sensor integrates over about 9 mm; a particle signal is also
 # compared after a centred moving average of this width in t*.

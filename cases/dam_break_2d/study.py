@@ -33,9 +33,8 @@ sys.path.insert(0, os.path.dirname(HERE))
 import dam_break_metrics as metrics  # noqa: E402
 from run_folder import frames, read_frame  # noqa: E402
 
-REFERENCE = os.path.join(HERE, "..", "..", "..", "shared", "reference")
 PRESETS = ["paper-original", "paper-divergence", "paper-wc"]
-H, G, RHO = 0.6, 9.81, 1000.0          # column height, gravity, density of case.json
+H, G, RHO, REFERENCE = metrics.H, metrics.G, metrics.RHO, metrics.REFERENCE
 L_SURGE = 0.146                        # Koshizuka & Oka's column width
 PAPER_L0 = 0.012                       # the spacing the presets' dt were chosen for
 SNAPSHOT_TSTAR = [0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5]
@@ -143,7 +142,7 @@ def main():
     a = arguments()
     os.makedirs(a.out, exist_ok=True)
     presets = [p for p in a.presets.split(",") if p]
-    buchner = metrics.read_reference(os.path.join(REFERENCE, "buchner_2002_P1.csv"))
+    buchner = metrics.read_reference(metrics.BUCHNER_P1)
     koshizuka = metrics.read_reference(os.path.join(REFERENCE, "koshizuka_oka_1996_front.csv"))
     surge_l0 = a.l0 * 0.00365 / PAPER_L0
     end = a.tstar_end * math.sqrt(H / G)

@@ -39,10 +39,9 @@ sys.path.insert(0, os.path.dirname(HERE))
 import dam_break_metrics as metrics  # noqa: E402
 from run_folder import frames, read_frame  # noqa: E402
 
-H, G, RHO = 0.6, 9.81, 1000.0  # column height, gravity, density of case.json
+H, G, RHO = metrics.H, metrics.G, metrics.RHO
 WALL_X = 3.22                  # the right wall's surface (the tank's inner box)
 DAM_X = 1.2                    # the column's right face at t = 0
-REFERENCE = os.path.join(HERE, "..", "..", "..", "shared", "reference", "buchner_2002_P1.csv")
 PLATEAU = (3.0, 5.3)           # t* window of the plateau metric (dam_break_metrics.py)
 ENERGY_TSTAR = (1.0, 2.0, 2.5, 3.0, 4.0, 5.0)
 FLUID, WALL = 0, 1
@@ -173,7 +172,7 @@ def arrival(run, listed, l0, probe, y_probe, column):
     data = np.genfromtxt(os.path.join(run, "probes.csv"), delimiter=",", names=True)
     tstar, pstar = data["time"] * math.sqrt(G / H), data[column] / SCALE
     first = tstar[np.nonzero(pstar > 0.0)[0][0]] if (pstar > 0.0).any() else math.nan
-    m = metrics.pressure_metrics(tstar, pstar, metrics.read_reference(REFERENCE))
+    m = metrics.pressure_metrics(tstar, pstar, metrics.read_reference(metrics.BUCHNER_P1))
     between = [r[3] for r in rows if water <= r[0] <= m["arrival_tstar"]]
     print(f"\narrival at {column} (y = {y_probe:.3f} m): front within 1.5 l0 of the wall t* {touch:.2f}, water at the "
           f"wall above the probe t* {water:.2f}, first non-zero reading t* {first:.2f}, arrival (smoothed p* > 0.1) "

@@ -145,7 +145,7 @@ def case_error(case, out, l0):
     """The case's error (see the module's docstring) from what the run wrote."""
     if case == "dam_break":
         tstar, pstar = study.probe_series(out, "P")
-        buchner = metrics.read_reference(os.path.join(study.REFERENCE, "buchner_2002_P1.csv"))
+        buchner = metrics.read_reference(metrics.BUCHNER_P1)
         return metrics.pressure_metrics(tstar, pstar, buchner)["rms_error_smoothed_pstar"]
     if case == "surge_front":
         koshizuka = metrics.read_reference(os.path.join(study.REFERENCE, "koshizuka_oka_1996_front.csv"))
