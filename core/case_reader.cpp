@@ -312,6 +312,8 @@ void read_run_control(JsonFields& root, CaseSpec& spec) {
   auto limits = root.object("limits");
   spec.limits.max_particles = limits.number("max_particles", spec.limits.max_particles, 1.0, 1e12);
   spec.limits.max_memory_mb = limits.number("max_memory_mb", spec.limits.max_memory_mb, 0.0, 1e9);
+  spec.limits.max_steps = limits.number("max_steps", spec.limits.max_steps, 1.0, 1e12);
+  spec.limits.max_wall_minutes = limits.number("max_wall_minutes", spec.limits.max_wall_minutes, 0.0, 1e9);
   limits.finish();
   auto output = root.object("output");
   spec.output.fields = output.names("fields", OutputSpec::all_fields(), OutputSpec::all_fields());

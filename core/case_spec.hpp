@@ -141,6 +141,10 @@ struct CheckpointSpec {
 struct LimitsSpec {
   double max_particles = 50e6;
   double max_memory_mb = 0.0;  // 0: 80 % of the machine's memory
+  double max_steps = 1e9;      // time.end / dt (with time.adaptive, end / max_dt: the fewest it can take)
+  // Wall time one `mps run` (or one --resume) may take before it checkpoints and stops, as a
+  // batch job's time slot asks; 0: none.
+  double max_wall_minutes = 0.0;
 };
 
 // What a frame holds: the point arrays of DESIGN.md, all of them unless the case names fewer.

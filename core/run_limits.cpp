@@ -121,6 +121,16 @@ void check_run_limits(const CaseSpec& spec, const std::string& source, const std
         << " MB (raise limits.max_memory_mb, or a larger l0 or smaller geometry.domain)";
     throw InputError(why.str());
   }
+  // The fewest steps the run can take: an adaptive dt never grows past max_dt.
+  const double dt = spec.time.adaptive && spec.time.max_dt > 0.0 ? spec.time.max_dt : spec.time.dt;
+  const double steps = spec.time.end / dt;
+  if (!(steps <= spec.limits.max_steps)) {
+    why << source << ": limits.max_steps: the case would take " << (spec.time.adaptive ? "at least " : "about ")
+        << steps << " steps (time.end / " << (spec.time.adaptive ? "time.adaptive.max_dt" : "time.dt")
+        << "), more than the limit of " << spec.limits.max_steps
+        << " (raise limits.max_steps, or a larger dt or smaller time.end)";
+    throw InputError(why.str());
+  }
 }
 
 }  // namespace mps

@@ -1,5 +1,5 @@
 """Checkpoints and resume (issue 8): a run killed (SIGKILL) at random steps and resumed,
-or stopped by SIGTERM and resumed, or stopped by a full disk and resumed, ends with the
+or stopped by SIGTERM, by a full disk or by its wall-time limit and resumed, ends with the
 same frames (every array, bit for bit) and the same probes.csv as the uninterrupted run.
 Every moment of the killed run's folder is valid: probes.csv has whole rows, particles.pvd
 parses and names frames that exist.
@@ -135,6 +135,21 @@ checks.expect(run.returncode == 128 + signal.SIGTERM and "--resume" in stderr an
               f"SIGTERM: exit {run.returncode} with one line: {stderr.strip()}")
 resume_to_end(out, "SIGTERM")
 same_as_reference(out, "SIGTERM")
+
+# limits.max_wall_minutes: each invocation checkpoints and exits 75 (EX_TEMPFAIL) once its
+# time slot is spent, with one line; resumed again and again it ends as the uninterrupted run.
+out = os.path.join(work, "time_slots")
+slot = ["--set", "limits.max_wall_minutes=0.001"]  # 60 ms: several slots on any machine
+run = subprocess.run([mps, "run", case, "--out", out, "--quiet", *slot], env=environment, capture_output=True, text=True)
+checks.expect(run.returncode == 75 and "--resume" in run.stderr and len(run.stderr.strip().splitlines()) == 1,
+              f"wall-time limit: exit {run.returncode} with one line: {run.stderr.strip()}")
+slots = 1
+while run.returncode == 75 and slots < 1000:  # a slot takes at least one step: the loop ends
+    folder_is_valid(out, f"time slot {slots}")
+    run = subprocess.run([mps, "run", "--resume", out, "--quiet"], env=environment, capture_output=True, text=True)
+    slots += 1
+checks.expect(run.returncode == 0 and slots > 2, f"wall-time limit: completed in {slots} slots (exit {run.returncode})")
+same_as_reference(out, "wall-time limit")
 
 # A full disk, made by a file-size limit (SIGXFSZ ignored, so writes fail with EFBIG): the run
 # stops with exit 1 and one line, keeps its last checkpoint and resumes once there is room.

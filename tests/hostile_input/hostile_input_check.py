@@ -37,6 +37,7 @@ expected = {
     "case_vector_with_string.json": "geometry.fluid_boxes.0.max",
     "case_unknown_key.json": "checkpoint.every_step",
     "case_limits_out_of_range.json": "limits.max_particles",
+    "case_too_many_steps.json": "limits.max_steps",
     "mesh_stl_truncated.stl": "announces 1000 triangles",
     "mesh_stl_huge_count.stl": "triangles",
     "mesh_stl_empty.stl": "truncated",

@@ -10,6 +10,8 @@
 #include <memory>
 #include <fstream>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include "case_reader.hpp"
 #include "commands.h"
@@ -74,10 +76,20 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Thrown from the step callback once the checkpoint asked by a signal is written.
-struct RunInterrupted {
-  int signal_number;
+std::string minutes_text(double seconds) {
+  std::ostringstream text;
+  text << seconds / 60.0;
+  return text.str();
+}
+
+// Thrown from the step callback once the checkpoint asked by a signal, or by the wall-time
+// limit, is written: `reason` and the exit code (128 + the signal; 75, EX_TEMPFAIL, for the
+// limit: the run is to be resumed, not mended).
+struct RunPaused {
+  std::string reason;
+  int code;
 };
+constexpr int kExitWallTimeLimit = 75;
 
 }  // namespace
 
@@ -146,6 +158,8 @@ int mps_run(const std::vector<std::string>& args) {
     install_stop_signal_handlers();
     ProgressLine progress(!arguments.quiet);
     const double end = sim.spec().time.end;
+    // Counted for this invocation alone: each --resume gets the case's time slot afresh.
+    const double wall_limit_s = 60.0 * sim.spec().limits.max_wall_minutes;
     const std::vector<double> times = sim.output_times();
     try {
       for (std::size_t k = output->FrameCount(); k < times.size(); ++k) {
@@ -158,7 +172,12 @@ int mps_run(const std::vector<std::string>& args) {
           progress.update(sim.time(), end, st.steps, st.courant, st.solver_iterations_last);
           if (const int signal_number = stop_signal_received()) {
             checkpoint();
-            throw RunInterrupted{signal_number};
+            throw RunPaused{std::string("interrupted by ") + stop_signal_name(signal_number), 128 + signal_number};
+          }
+          if (wall_limit_s > 0.0 && seconds_since(start) >= wall_limit_s) {
+            checkpoint();
+            throw RunPaused{"paused by limits.max_wall_minutes (" + minutes_text(wall_limit_s) + " min)",
+                            kExitWallTimeLimit};
           }
           if (schedule.due(st.steps)) checkpoint();
         });
@@ -170,10 +189,10 @@ int mps_run(const std::vector<std::string>& args) {
     } catch (const mps::SimulationFailure& e) {
       status = std::string("stopped: ") + e.what();
       code = 1;
-    } catch (const RunInterrupted& stop) {
-      status = std::string("interrupted by ") + stop_signal_name(stop.signal_number) + " at step " +
-               std::to_string(sim.steps()) + "; checkpoint written (mps run --resume " + arguments.out + ")";
-      code = 128 + stop.signal_number;
+    } catch (const RunPaused& pause) {
+      status = pause.reason + " at step " + std::to_string(sim.steps()) + "; checkpoint written (mps run --resume " +
+               arguments.out + ")";
+      code = pause.code;
     }
     progress.finish();
     output->WriteText("summary.json",
@@ -186,7 +205,7 @@ int mps_run(const std::vector<std::string>& args) {
               << "\n";
     return 1;
   }
-  if (code > 128) {
+  if (code > 128 || code == kExitWallTimeLimit) {
     std::cerr << "mps: " << status << "\n";
   } else if (code != 0) {
     std::cerr << "mps: " << status << " (the last good frame is kept in " << arguments.out << ")\n";
