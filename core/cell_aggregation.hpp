@@ -13,7 +13,9 @@ struct Aggregation {
   int count = 0;
 };
 
-// Every aggregate gets at least one unknown (empty cells get no number).
-Aggregation aggregate_by_cells(const std::vector<Vec3>& row_position, double cell_size);
+// Row r's unknown belongs to the particle at position[particle_of_row[r]]. Every aggregate gets
+// at least one unknown (empty cells get no number).
+Aggregation aggregate_by_cells(const std::vector<Vec3>& position, const std::vector<int>& particle_of_row,
+                               double cell_size);
 
 }  // namespace mps

@@ -15,7 +15,10 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 struct LinearSystem {
   const SparseMatrix& matrix;
   const Eigen::VectorXd& rhs;
-  const std::vector<Vec3>& row_position;
+  // Where the unknowns sit, for solvers that group them by place: row r is the particle at
+  // position[particle_of_row[r]].
+  const std::vector<Vec3>& position;
+  const std::vector<int>& particle_of_row;
 };
 
 struct SolveStats {

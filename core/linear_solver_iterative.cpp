@@ -58,9 +58,11 @@ SolveStats LinearSolverConjugateGradient::solve(const LinearSystem& system, Eige
 }
 
 // Eigen's algorithm with the dot products and updates on the threads too (conjugate_gradient_team.hpp).
+// The preconditioner lives for one solve: its arrays (about 50 B a particle) are not held
+// through the rest of the step, where the neighbour search's peak would add them.
 SolveStats LinearSolverConjugateGradient::solve_two_level(const LinearSystem& system, Eigen::VectorXd& x) const {
   TwoLevelAggregationPreconditioner preconditioner;
-  preconditioner.set_aggregates(aggregate_by_cells(system.row_position, coarse_cell_));
+  preconditioner.set_aggregates(aggregate_by_cells(system.position, system.particle_of_row, coarse_cell_));
   preconditioner.compute(system.matrix);
   if (preconditioner.info() != Eigen::Success) return failed_setup();
   return conjugate_gradient_team(system.matrix, system.rhs, x, preconditioner, tolerance_, max_iterations_);

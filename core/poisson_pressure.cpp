@@ -50,11 +50,8 @@ void PoissonPressure::number_unknowns(const PressureContext& context) {
   }
   // Allocated anew when they grow (the old contents are overwritten anyway), with 1/32 room.
   resize_discarding(particle_of_row_, rows, rows / 32);
-  resize_discarding(row_position_, rows, rows / 32);
   for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (row_of_[i] < 0) continue;
-    particle_of_row_[row_of_[i]] = static_cast<int>(i);
-    row_position_[row_of_[i]] = particles.position[i];
+    if (row_of_[i] >= 0) particle_of_row_[row_of_[i]] = static_cast<int>(i);
   }
 }
 
@@ -153,7 +150,7 @@ PressureStats PoissonPressure::compute(PressureContext& context) {
   {
     PhaseTimer::Scope scope(context.timer, "pressure_solve");
     if (!particle_of_row_.empty()) {
-      const SolveStats solve = solver_->solve(LinearSystem{matrix_, rhs_, row_position_}, solution_);
+      const SolveStats solve = solver_->solve(LinearSystem{matrix_, rhs_, p.position, particle_of_row_}, solution_);
       stats.iterations = solve.iterations;
       stats.relative_residual = solve.relative_residual;
       stats.converged = solve.converged;

@@ -47,7 +47,6 @@ class PoissonPressure final : public PressureFormulation {
   // Reused each step: no allocation once the sizes have settled.
   std::vector<int> row_of_;
   std::vector<int> particle_of_row_;
-  std::vector<Vec3> row_position_;  // for solvers that group unknowns by place
   std::vector<double> source_values_;
   std::vector<Vec3> source_velocity_;  // u*, the walls' u_w + dt g (walls_continue_fluid)
   SparseMatrix matrix_;

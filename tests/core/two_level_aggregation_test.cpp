@@ -36,7 +36,8 @@ constexpr double kTolerance = 1e-8;  // the presets' relative residual
 struct PoissonLattice {
   mps::SparseMatrix matrix;
   Eigen::VectorXd rhs;
-  std::vector<mps::Vec3> row_position;
+  std::vector<mps::Vec3> position;
+  std::vector<int> particle_of_row;
   double l0 = 0.0;
 
   explicit PoissonLattice(int cells_per_side) {
@@ -47,8 +48,8 @@ struct PoissonLattice {
     std::vector<int> row_of(block.particles.size(), -1);
     for (std::size_t i = 0; i < block.particles.size(); ++i) {
       if (!block.interior(i, kRe)) continue;
-      row_of[i] = static_cast<int>(row_position.size());
-      row_position.push_back(block.particles.position[i]);
+      row_of[i] = static_cast<int>(particle_of_row.size());
+      particle_of_row.push_back(static_cast<int>(i));
     }
     std::vector<Eigen::Triplet<double>> entries;
     for (std::size_t i = 0; i < block.particles.size(); ++i) {
@@ -63,7 +64,8 @@ struct PoissonLattice {
       }
       entries.emplace_back(row_of[i], row_of[i], diagonal);
     }
-    const long rows = static_cast<long>(row_position.size());
+    position = block.particles.position;
+    const long rows = static_cast<long>(particle_of_row.size());
     matrix.resize(rows, rows);
     matrix.setFromTriplets(entries.begin(), entries.end());
     rhs = Eigen::VectorXd::Ones(rows);  // a uniform source, like the hydrostatic column's
@@ -87,7 +89,7 @@ using ConjugateGradient = Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Low
 int two_level_iterations(const PoissonLattice& system, Eigen::VectorXd& x) {
   ConjugateGradient<mps::TwoLevelAggregationPreconditioner> cg;
   cg.setTolerance(kTolerance);
-  cg.preconditioner().set_aggregates(mps::aggregate_by_cells(system.row_position, kCoarseCell * system.l0));
+  cg.preconditioner().set_aggregates(mps::aggregate_by_cells(system.position, system.particle_of_row, kCoarseCell * system.l0));
   cg.compute(system.matrix);
   x = cg.solve(system.rhs);
   EXPECT_EQ(cg.info(), Eigen::Success);
@@ -104,15 +106,27 @@ int jacobi_iterations(const PoissonLattice& system) {
 }
 
 TEST(TwoLevelAggregation, cells_group_the_unknowns_by_place) {
-  // A 12 x 12 lattice of spacing 1 in cells of side 3: 16 aggregates of 9 unknowns each.
+  // A 12 x 12 lattice of spacing 1 in cells of side 3: 16 aggregates of 9 unknowns each. Every
+  // other particle is a row (in reverse order); the others, shifted by (-1.5, -1.5), are no
+  // unknowns: they must neither move the grid nor join an aggregate.
   std::vector<mps::Vec3> position;
-  for (int j = 0; j < 12; ++j)
-    for (int i = 0; i < 12; ++i) position.emplace_back(i, j, 0.0);
-  const mps::Aggregation aggregation = mps::aggregate_by_cells(position, 3.0);
+  std::vector<int> particle_of_row;
+  for (int j = 0; j < 12; ++j) {
+    for (int i = 0; i < 12; ++i) {
+      position.emplace_back(i - 1.5, j - 1.5, 0.0);
+      position.emplace_back(i, j, 0.0);
+      particle_of_row.insert(particle_of_row.begin(), static_cast<int>(position.size()) - 1);
+    }
+  }
+  const mps::Aggregation aggregation = mps::aggregate_by_cells(position, particle_of_row, 3.0);
   ASSERT_EQ(aggregation.count, 16);
-  const auto cell = [&](std::size_t r) { return std::make_pair(int(position[r].x()) / 3, int(position[r].y()) / 3); };
-  for (std::size_t r = 0; r < position.size(); ++r) {
-    for (std::size_t q = 0; q < position.size(); ++q) {
+  ASSERT_EQ(aggregation.of_row.size(), particle_of_row.size());
+  const auto cell = [&](std::size_t r) {
+    const mps::Vec3& x = position[particle_of_row[r]];
+    return std::make_pair(int(x.x()) / 3, int(x.y()) / 3);
+  };
+  for (std::size_t r = 0; r < particle_of_row.size(); ++r) {
+    for (std::size_t q = 0; q < particle_of_row.size(); ++q) {
       EXPECT_EQ(aggregation.of_row[r] == aggregation.of_row[q], cell(r) == cell(q)) << r << " " << q;
     }
   }
@@ -163,7 +177,7 @@ void expect_symmetric_positive_definite(int threads) {
   const Threads scope(threads);
   const PoissonLattice system(40);
   mps::TwoLevelAggregationPreconditioner m;
-  m.set_aggregates(mps::aggregate_by_cells(system.row_position, kCoarseCell * system.l0));
+  m.set_aggregates(mps::aggregate_by_cells(system.position, system.particle_of_row, kCoarseCell * system.l0));
   m.compute(system.matrix);
   ASSERT_EQ(m.info(), Eigen::Success);
   std::mt19937 random(7);
@@ -190,7 +204,7 @@ TEST(TwoLevelAggregation, preconditioner_on_two_threads_is_symmetric_positive_de
 // Two threads sweep two blocks, which changes the cycle (by far more than round-off).
 TEST(TwoLevelAggregation, one_thread_gives_the_gauss_seidel_cycle_and_two_threads_another) {
   const PoissonLattice system(40);
-  const mps::Aggregation aggregation = mps::aggregate_by_cells(system.row_position, kCoarseCell * system.l0);
+  const mps::Aggregation aggregation = mps::aggregate_by_cells(system.position, system.particle_of_row, kCoarseCell * system.l0);
   const long n = system.rhs.size();
   const Eigen::SparseMatrix<double> a = system.matrix;
   Eigen::SparseMatrix<double> r(aggregation.count, n);
@@ -250,7 +264,7 @@ TEST(TwoLevelAggregation, conjugate_gradient_solver_uses_the_positions) {
   mps::LinearSolverConjugateGradient solver(kTolerance, 200, mps::Preconditioner::two_level_aggregation,
                                             kCoarseCell * system.l0);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.rhs.size());
-  const mps::SolveStats stats = solver.solve(mps::LinearSystem{system.matrix, system.rhs, system.row_position}, x);
+  const mps::SolveStats stats = solver.solve(mps::LinearSystem{system.matrix, system.rhs, system.position, system.particle_of_row}, x);
   EXPECT_TRUE(stats.converged);
   EXPECT_LE(stats.relative_residual, kTolerance);
   Eigen::VectorXd reference;
@@ -298,7 +312,7 @@ TEST(TwoLevelAggregation, a_row_without_a_positive_diagonal_is_a_failed_solve) {
   mps::LinearSolverConjugateGradient solver(kTolerance, 200, mps::Preconditioner::two_level_aggregation,
                                             kCoarseCell * system.l0);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.rhs.size());
-  const mps::SolveStats stats = solver.solve(mps::LinearSystem{system.matrix, system.rhs, system.row_position}, x);
+  const mps::SolveStats stats = solver.solve(mps::LinearSystem{system.matrix, system.rhs, system.position, system.particle_of_row}, x);
   EXPECT_FALSE(stats.converged);
   EXPECT_FALSE(std::isfinite(stats.relative_residual));
 }
