@@ -237,6 +237,7 @@ void refuse_options_the_pressure_ignores(const JsonFields& solver, const std::st
   static const std::vector<std::string> poisson = {"pnd", "pnd_highorder", "divergence", "mixed"};
   static const std::vector<PressureOnlyOption> options = {{"linear_solver", poisson},
                                                           {"compressibility", poisson},
+                                                          {"poisson_moment", poisson},
                                                           {"relaxation", {"pnd"}},
                                                           {"gamma", {"divergence", "mixed"}},
                                                           {"sound_speed", {"eos"}}};
@@ -264,6 +265,7 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   s.beta = solver.number("beta", s.beta, 0.0, 1.0, true);
   s.relaxation = solver.number("relaxation", s.relaxation, 0.0, 1.0, true);
   s.compressibility = solver.number("compressibility", s.compressibility, 0.0, 1e-3);
+  s.poisson_moment = solver.name("poisson_moment", s.poisson_moment, {"none", "hydrostatic"});
   refuse_options_the_pressure_ignores(solver, s.pressure);
   s.gamma = solver.number("gamma", s.gamma, 0.0, 1.0);
   // Eq. 28 weighs the divergence by 1 - gamma: gamma = 1 would leave the density term alone.

@@ -98,6 +98,9 @@ struct SolverSpec {
   std::string turbulence = "none";
   std::string collision = "none";
   std::string wall_pressure = "solved";
+  // The Poisson equation's first-moment term (poisson_pressure.hpp): "none" (eq. 14 as printed) or
+  // "hydrostatic".
+  std::string poisson_moment = "none";
   double collision_distance = 0.5;  // in l0 ([mps.c])
   double restitution = 0.2;         // [mps.c]
   // gamma of the PND source. Eq. 25 as printed has 1; measured here, gamma = 1 lets a still

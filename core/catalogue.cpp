@@ -111,6 +111,7 @@ std::unique_ptr<PressureFormulation> make_poisson(const ModelContext& c, std::un
   options.at_predicted_positions = at_predicted_positions;
   options.warm_start = s.linear_solver.warm_start;
   options.compressibility = s.compressibility;
+  options.hydrostatic_moment = s.poisson_moment == "hydrostatic";
   return std::make_unique<PoissonPressure>(std::move(source), linear_solvers().make(c, s.linear_solver.name),
                                            options);
 }

@@ -102,6 +102,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
     double* values = matrix_.valuePtr() + row_length[r];
     entries.clear();
     const bool continuation = continues_fluid(context, i);
+    const bool hydrostatic_moment = continuation || options_.hydrostatic_moment;
     double diagonal = continuation ? 0.0 : context.lambda[i] * compressibility;
     double rhs = continuation ? 0.0 : -context.lambda[i] * source_values_[i];
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
@@ -110,7 +111,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
       const double a = coefficient * nb.weight(p.position, i, k, context.kernel, lap.re);
       diagonal += a;
       if (row_of_[j] >= 0) entries.emplace_back(row_of_[j], -a);
-      if (continuation) rhs += a * context.density * context.gravity.dot(p.position[i] - p.position[j]);
+      if (hydrostatic_moment) rhs += a * context.density * context.gravity.dot(p.position[i] - p.position[j]);
     }
     entries.emplace_back(static_cast<int>(r), diagonal);
     std::sort(entries.begin(), entries.end());

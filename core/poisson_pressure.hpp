@@ -11,6 +11,17 @@
 // wall, so the walls' predicted velocity in it is u_w + dt g: the velocity that the continued field's
 // gradient, rho g, takes back to u_w (the fluid's u* = u + dt g there). A fluid particle moving
 // into the wall still reads as compression.
+//
+// solver.poisson_moment = hydrostatic: eq. 14 applied to a linear field p_j - p_i = grad p . r_ij
+// gives (2d/n0) grad p . sum_j w_ij r_ij, the field's gradient times the neighbourhood's first
+// moment, which is zero on the lattice and not once particles move. For the hydrostatic field
+// (grad p = rho g) that error is a source of its own: an ordinary disorder of the bulk makes the
+// solved pressure depart from hydrostatic by a field that pushes the particles further (a still
+// tank at water's viscosity then stops at 4.2 s, issue 7). The option moves the hydrostatic
+// field's moment to the right-hand side of every fluid row, sum_j a_ij (p_i - p_j) = (source) +
+// sum_j a_ij rho g.(r_i - r_j), as the continued wall rows above do, so that the hydrostatic
+// field solves the rows of a still fluid on any arrangement; it leaves the matrix (and its
+// symmetry) alone and only the part of the pressure that is not hydrostatic sees eq. 14's error.
 #pragma once
 #include <memory>
 
@@ -25,6 +36,7 @@ struct PoissonOptions {
   bool warm_start = true;              // start the solver from the last pressure
   double compressibility = 0.0;        // alpha [1/Pa]: the (alpha/dt^2) p term of [mps.c]
   double max_relative_residual = 1e-3;  // a solve ending above this is a failure, not a result
+  bool hydrostatic_moment = false;     // solver.poisson_moment = hydrostatic (the header)
 };
 
 class PoissonPressure final : public PressureFormulation {

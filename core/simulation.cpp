@@ -99,6 +99,7 @@ std::vector<std::pair<std::string, std::string>> Simulation::active_models() con
       {"wall_pressure", models_.wall_pressure ? s.wall_pressure : "solved"}};
   if (models_.pressure->solves_linear_system()) {
     models.emplace_back("linear_solver", s.linear_solver.name + " (" + s.linear_solver.preconditioner + ")");
+    models.emplace_back("poisson_moment", s.poisson_moment);
   }
   return models;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "lattice_fixture.hpp"
@@ -57,8 +58,12 @@ TEST_P(WallPressureTest, HydrostaticContinuesTheFluidsFieldIntoTheWall) {
 // particle has a full neighbourhood of fluid and walls: there the Laplacian of a linear field is 0 and
 // eq. 12 with the moment matrix is its exact gradient. One projection step from rest, u* = dt g, with
 // the divergence source (gamma 0) at r^n, the wall pressure of `walls`, then the gradient: the largest
-// |g - grad p / rho| over the fluid particles, in units of g.
-double largest_residual_acceleration(int d, const mps::WallPressureHydrostatic& walls) {
+// |g - grad p / rho| over the fluid particles, in units of g. `jitter` > 0 moves every fluid particle
+// under the top row off the lattice by up to that many l0 along each axis (a fixed random draw; the
+// top row stays, so that no particle rises above the open one into a clipped p < 0), where the first moment
+// of a neighbourhood is no longer zero; `hydrostatic_moment` is solver.poisson_moment = hydrostatic.
+double largest_residual_acceleration(int d, const mps::WallPressureHydrostatic& walls, double jitter = 0.0,
+                                     bool hydrostatic_moment = false) {
   const int up = d - 1;
   const double re = 2.1, rho = 1000.0, g = 9.81, dt = 1e-3;
   LatticeBlock block(d, d == 3 ? 12 : 16, re);
@@ -84,6 +89,12 @@ double largest_residual_acceleration(int d, const mps::WallPressureHydrostatic& 
   }
   p.free_surface.assign(p.size(), 0);
   p.free_surface[open] = 1;
+  std::mt19937 draw(7);
+  std::uniform_real_distribution<double> offset(-jitter * l0, jitter * l0);
+  for (std::size_t i = 0; i < p.size() && jitter > 0.0; ++i) {  // the top row stays: none rises above p = 0
+    if (!p.is_fluid(i) || p.position[i][up] > top - 0.5 * l0) continue;
+    for (int a = 0; a < d; ++a) p.position[i][a] += offset(draw);
+  }
   block.neighbours.build(p.position, p.type);
   const mps::OperatorScale scale = block.scale(re);
   const mps::ReferenceScales scales{scale, scale, scale};
@@ -93,6 +104,7 @@ double largest_residual_acceleration(int d, const mps::WallPressureHydrostatic& 
   mps::PoissonOptions options;
   options.at_predicted_positions = false;
   options.warm_start = false;
+  options.hydrostatic_moment = hydrostatic_moment;
   mps::PoissonPressure pressure(std::make_unique<mps::PoissonSourceDivergence>(1.0, 0.0),
                                 std::make_unique<mps::LinearSolverConjugateGradient>(1e-13, 10000,
                                                                                      mps::Preconditioner::jacobi),
@@ -123,6 +135,19 @@ TEST_P(WallPressureTest, ContinuedIntoThePoissonEquationStillWaterStaysInEquilib
 // in 2D, 0.59 g in 3D).
 TEST_P(WallPressureTest, ContinuedForTheGradientOnlyStillWaterIsNotInEquilibrium) {
   EXPECT_GT(largest_residual_acceleration(GetParam(), mps::WallPressureHydrostatic(false)), 1e-2);
+}
+
+// Off the lattice (fluid moved by up to 0.1 l0), eq. 14 no longer has the hydrostatic field for a
+// solution: the first moments of the neighbourhoods turn rho g into a source, and the solved field's
+// gradient leaves the particles accelerating (measured: 0.083 g in 2D, 0.036 g in 3D). With the hydrostatic field's moment
+// on the right-hand side (solver.poisson_moment = hydrostatic) it is the solution again, to round-off
+// (measured: 9e-15 g, 2e-14 g): eq. 12 with the moment matrix is exact for it on any arrangement.
+TEST_P(WallPressureTest, OffTheLatticeTheHydrostaticMomentKeepsStillWaterInEquilibrium) {
+  const mps::WallPressureHydrostatic walls(true);
+  const double without = largest_residual_acceleration(GetParam(), walls, 0.1, false);
+  const double with = largest_residual_acceleration(GetParam(), walls, 0.1, true);
+  EXPECT_GT(without, 1e-3);
+  EXPECT_LT(with, 1e-8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, WallPressureTest, ::testing::Values(2, 3),

@@ -102,19 +102,21 @@ add_test(NAME integration.extremes_film_running_up_a_wall
 add_test(NAME integration.extremes_dt_just_under_and_over_the_limit
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes_check.py $<TARGET_FILE:mps>
           ${MPS_TEST_OUTPUT}/extremes dt_limit paper-original 0.04 0.36 0.70)
-# Still water for 20 s (cases/hydrostatic, l0 = 0.02 m, H/l0 = 30): the fastest particle of any step under
-# 1 % of sqrt(gH). Each setting removes one seed of the motion (README, 'Still water for 20 s'): the
-# divergence source (no number-density source to read the cut neighbourhoods; gamma 0.01 keeps the volume),
-# the gradient exact for linear pressure, the walls the same hydrostatic continuation in the Poisson
-# equation and in the gradient (hydrostatic_poisson; the floor corners otherwise drift in at 7 mm/s), and a
-# viscosity of 1e-2 m2/s, 1e4 times water's, that damps a mode of the bulk which still grows, at 0.12/s
-# (at 3e-3 m2/s 0.6/s, the run over 1 % soon after 20 s; at 1e-3 m2/s the tank stops at 12.5 s; at water's,
-# 5.8 s). Measured: 0.0025 m/s (0.10 % of sqrt(gH)) at the start, 3e-6 m/s at 20 s; floor -0.04 %; ~40 s.
+# Still water for 20 s (cases/hydrostatic, l0 = 0.02 m, H/l0 = 30, water's viscosity): the fastest particle
+# of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (README, 'Still water for
+# 20 s'): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
+# exact for linear pressure, the walls the same hydrostatic continuation in the Poisson equation and in the
+# gradient (hydrostatic_poisson; the floor corners otherwise drift in at 7 mm/s), and the hydrostatic
+# field's first moment on the Poisson equation's right-hand side (poisson_moment; without it the bulk's
+# disorder makes the solved pressure push it further: the tank stops at 4.2 s with gamma 0). gamma, the
+# number-density term, keeps the volume but feeds a motion of its own: measured 0 -> floor -2.5 %, still;
+# 0.001 -> floor -0.14 %, fastest 0.0011 m/s (0.05 % of sqrt(gH)); 0.003 stops at 13.4 s; 0.01 at 5.8 s.
+# ~60 s.
 add_test(NAME integration.extremes_still_tank_20_s
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
           ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/extremes_still_tank_20_s 0.03 --still 0.01
           --set time.end=20 --set solver.gradient=standard_corrected --set solver.pressure=divergence
-          --set solver.gamma=0.01 --set solver.wall_pressure=hydrostatic_poisson --set physics.viscosity=1e-2)
+          --set solver.gamma=0.001 --set solver.wall_pressure=hydrostatic_poisson --set solver.poisson_moment=hydrostatic)
 set_tests_properties(integration.extremes_tall_column_h_over_l0_200 integration.extremes_drop_on_still_water
                      integration.extremes_film_running_up_a_wall integration.extremes_dt_just_under_and_over_the_limit
                      integration.extremes_still_tank_20_s
