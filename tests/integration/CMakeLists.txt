@@ -103,15 +103,15 @@ add_test(NAME integration.extremes_dt_just_under_and_over_the_limit
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes_check.py $<TARGET_FILE:mps>
           ${MPS_TEST_OUTPUT}/extremes dt_limit paper-original 0.04 0.36 0.70)
 # Still water for 20 s (cases/hydrostatic, l0 = 0.02 m, H/l0 = 30, water's viscosity): the fastest particle
-# of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (README, 'Still water for
-# 20 s'): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
+# of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (README, 'Speed, time step
+# and blow-ups', its still-tank paragraphs): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
 # exact for linear pressure, the walls the same hydrostatic continuation in the Poisson equation and in the
 # gradient (hydrostatic_poisson; the floor corners otherwise drift in at 7 mm/s), and the hydrostatic
 # field's first moment on the Poisson equation's right-hand side (poisson_moment; without it the bulk's
 # disorder makes the solved pressure push it further: the tank stops at 4.2 s with gamma 0). gamma, the
 # number-density term, keeps the volume but feeds a motion of its own: measured 0 -> floor -2.5 %, still;
-# 0.001 -> floor -0.14 %, fastest 0.0011 m/s (0.05 % of sqrt(gH)); 0.003 stops at 13.4 s; 0.01 at 5.8 s.
-# ~60 s.
+# 0.001 -> floor -0.14 %, fastest 0.0011 m/s (0.05 % of sqrt(gH)); 0.003 stops at 13.4 s; 0.01 at 5.8 s
+# (tests/benchmarks/still_tank_speeds.py with these settings and --set solver.gamma=G). ~40 s.
 add_test(NAME integration.extremes_still_tank_20_s
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
           ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/extremes_still_tank_20_s 0.03 --still 0.01
