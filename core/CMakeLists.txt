@@ -18,12 +18,7 @@ add_library(mps_core
   gravity_ramp.cpp
   json_fields.cpp
   eddy_viscosity_stress.cpp
-  kernel_cubic_spline.cpp
-  kernel_gaussian.cpp
   kernel_koshizuka.cpp
-  kernel_lee.cpp
-  kernel_profile.cpp
-  kernel_shakibaeinia.cpp
   lambda_model.cpp
   linear_solver_cholmod.cpp
   linear_solver_iterative.cpp

@@ -3,17 +3,23 @@
 // printed 10/(7 pi re^2)(2 - 2q)^3 branch. C = 40/(7 pi re^2) in 2D and 8/(pi re^3) in 3D make
 // the integral 1 (eq. 9); the prefactor cancels through n0 anyway.
 #pragma once
+#include <cmath>
+
 #include "kernel.hpp"
 
 namespace mps {
 
-class KernelCubicSpline final : public ProfileKernel {
+class KernelCubicSpline final : public ProfileKernel<KernelCubicSpline> {
  public:
   explicit KernelCubicSpline(int dimension) : dimension_(dimension) {}
-
- protected:
-  Profile profile(double q) const override;
-  double amplitude(double re) const override;
+  KernelProfile profile(double q) const {
+    if (q < 0.5) return {1.0 - 6.0 * q * q + 6.0 * q * q * q, -12.0 * q + 18.0 * q * q, -12.0 + 36.0 * q};
+    const double s = 1.0 - q;
+    return {2.0 * s * s * s, -6.0 * s * s, 12.0 * s};
+  }
+  double amplitude(double re) const {
+    return dimension_ == 3 ? 8.0 / (M_PI * re * re * re) : 40.0 / (7.0 * M_PI * re * re);
+  }
 
  private:
   int dimension_;

@@ -4,16 +4,19 @@
 // a = 4 puts re at two standard widths (re/2 = sqrt(2) sigma), so the weight is not
 // concentrated on the nearest ring alone at re = 2.1 l0.
 #pragma once
+#include <cmath>
+
 #include "kernel.hpp"
 
 namespace mps {
 
-class KernelGaussian final : public ProfileKernel {
+class KernelGaussian final : public ProfileKernel<KernelGaussian> {
  public:
-  explicit KernelGaussian(double a = 4.0);
-
- protected:
-  Profile profile(double q) const override;
+  explicit KernelGaussian(double a = 4.0) : a_(a), tail_(std::exp(-a)) {}
+  KernelProfile profile(double q) const {
+    const double e = std::exp(-a_ * q * q) / (1.0 - tail_);
+    return {e - tail_ / (1.0 - tail_), -2.0 * a_ * q * e, -2.0 * a_ * (1.0 - 2.0 * a_ * q * q) * e};
+  }
 
  private:
   double a_;

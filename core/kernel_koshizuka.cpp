@@ -15,6 +15,10 @@ double KernelKoshizuka::weight(double r, double re) const {
   return re / std::max(r, kMinimumDistanceFraction * re) - 1.0;
 }
 
+void KernelKoshizuka::weights(const double* r, std::size_t count, double re, double* w) const {
+  for (std::size_t k = 0; k < count; ++k) w[k] = weight(r[k], re);
+}
+
 double KernelKoshizuka::derivative(double r, double re) const {
   if (r >= re) return 0.0;
   const double rc = std::max(r, kMinimumDistanceFraction * re);

@@ -7,6 +7,7 @@ namespace mps {
 class KernelKoshizuka final : public Kernel {
  public:
   double weight(double r, double re) const override;
+  void weights(const double* r, std::size_t count, double re, double* w) const override;
   double derivative(double r, double re) const override;
   double second_derivative(double r, double re) const override;
 };

@@ -5,9 +5,12 @@
 
 namespace mps {
 
-class KernelLee final : public ProfileKernel {
- protected:
-  Profile profile(double q) const override;
+class KernelLee final : public ProfileKernel<KernelLee> {
+ public:
+  KernelProfile profile(double q) const {
+    const double s = 1.0 - q * q;
+    return {s * s * s, -6.0 * q * s * s, -6.0 * s * s + 24.0 * q * q * s};
+  }
 };
 
 }  // namespace mps

@@ -4,9 +4,12 @@
 
 namespace mps {
 
-class KernelShakibaeinia final : public ProfileKernel {
- protected:
-  Profile profile(double q) const override;
+class KernelShakibaeinia final : public ProfileKernel<KernelShakibaeinia> {
+ public:
+  KernelProfile profile(double q) const {
+    const double s = 1.0 - q;
+    return {s * s * s, -3.0 * s * s, 6.0 * s};
+  }
 };
 
 }  // namespace mps

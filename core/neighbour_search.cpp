@@ -117,9 +117,12 @@ void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std
   }
 }
 
-void NeighbourSearch::store_pair(std::size_t k, int j, double r) {
-  index_[k] = j;
-  for (std::size_t s = 0; s < weight_radius_.size(); ++s) weight_[s][k] = kernel_->weight(r, weight_radius_[s]);
+// The weights of the pairs from `first` on at these distances, for each cached radius: one kernel
+// call per particle and radius.
+void NeighbourSearch::store_weights(std::size_t first, const std::vector<double>& distance) {
+  for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
+    kernel_->weights(distance.data(), distance.size(), weight_radius_[s], weight_[s].data() + first);
+  }
 }
 
 // Blocks of particles, one per region: contiguous, so that each block's pairs stay in index order.
@@ -128,24 +131,32 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
   const long blocks = static_cast<long>(used_.size());
   bool fits = true;
 #pragma omp parallel reduction(&& : fits)
-  for (long t = omp_get_thread_num(); t < blocks; t += omp_get_num_threads()) {
-    const std::size_t limit = region_[t + 1];
-    std::size_t k = region_[t];
-    for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
-      begin_[i] = k;
-      if (particle_cell_[i] >= 0) {
-        for_each_candidate(i, position[i], [&](int j, double r2) {
-          // The operators' own test r < re: at re = radius() every listed pair passes it (within()).
-          const double r = std::sqrt(r2);
-          if (r >= radius_) return;
-          if (k < limit) store_pair(k, j, r);
-          ++k;
-        });
+  {
+    std::vector<double> distance;  // of particle i's pairs
+    for (long t = omp_get_thread_num(); t < blocks; t += omp_get_num_threads()) {
+      const std::size_t limit = region_[t + 1];
+      std::size_t k = region_[t];
+      for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
+        begin_[i] = k;
+        distance.clear();
+        if (particle_cell_[i] >= 0) {
+          for_each_candidate(i, position[i], [&](int j, double r2) {
+            // The operators' own test r < re: at re = radius() every listed pair passes it (within()).
+            const double r = std::sqrt(r2);
+            if (r >= radius_) return;
+            if (k < limit) {
+              index_[k] = j;
+              distance.push_back(r);
+            }
+            ++k;
+          });
+        }
+        end_[i] = k;
+        if (k <= limit) store_weights(begin_[i], distance);
       }
-      end_[i] = k;
+      used_[t] = k - region_[t];
+      fits = fits && k <= limit;
     }
-    used_[t] = k - region_[t];
-    fits = fits && k <= limit;
   }
   return fits;
 }
@@ -190,15 +201,23 @@ void NeighbourSearch::release_binning() {
 
 void NeighbourSearch::refresh(const std::vector<Vec3>& position) {
   const long n = static_cast<long>(begin_.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    std::size_t kept = begin_[i];  // the pairs still closer than the radius move up, in order
-    for (std::size_t k = begin_[i]; k < end_[i]; ++k) {
-      const int j = index_[k];
-      const double r = pair_distance(position, i, j);
-      if (r < radius_) store_pair(kept++, j, r);
+#pragma omp parallel
+  {
+    std::vector<double> distance;  // of particle i's pairs that stay
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      std::size_t kept = begin_[i];  // the pairs still closer than the radius move up, in order
+      distance.clear();
+      for (std::size_t k = begin_[i]; k < end_[i]; ++k) {
+        const int j = index_[k];
+        const double r = pair_distance(position, i, j);
+        if (r >= radius_) continue;
+        index_[kept++] = j;
+        distance.push_back(r);
+      }
+      end_[i] = kept;
+      store_weights(begin_[i], distance);
     }
-    end_[i] = kept;
   }
 }
 

@@ -50,7 +50,7 @@ class NeighbourSearch {
   bool fill_regions(const std::vector<Vec3>& position);
   void size_regions(const std::vector<std::size_t>& used);
   void release_binning();
-  void store_pair(std::size_t k, int j, double r);  // neighbour j at distance r, with its weights
+  void store_weights(std::size_t first, const std::vector<double>& distance);
 
   int dimension_ = 2;
   double radius_ = 0.0;

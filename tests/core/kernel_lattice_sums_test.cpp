@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "catalogue.hpp"
 #include "reference_values.hpp"
@@ -132,6 +133,21 @@ TEST(KernelShapes, CubicSplineIntegratesToOneIn2DAnd3D) {
   for (int d : {2, 3}) {
     const auto kernel = mps::make_kernel("cubic_spline", d);
     EXPECT_NEAR(continuum(*kernel, 0.7, 1.0, d).n0, 1.0, 1e-6) << d << "D";
+  }
+}
+
+// The search stores a particle's weights with one weights() call: the same numbers, bit for bit,
+// as weight() at each distance, inside the radius, at it and beyond.
+TEST(KernelShapes, BatchWeightsAreThePointwiseWeights) {
+  const double re = 0.0372;
+  const std::vector<double> r = {0.0, 1e-5, 0.004, 0.012, 0.0186, 0.02, 0.0371, re, 0.05};
+  for (int d : {2, 3}) {
+    for (const char* name : kKernels) {
+      const auto kernel = mps::make_kernel(name, d);
+      std::vector<double> w(r.size(), -1.0);
+      kernel->weights(r.data(), r.size(), re, w.data());
+      for (std::size_t k = 0; k < r.size(); ++k) EXPECT_EQ(w[k], kernel->weight(r[k], re)) << name << " r = " << r[k];
+    }
   }
 }
 
