@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "loop_schedule.hpp"
+
 namespace mps {
 
 void LambdaStandard::compute(const Particles& particles, const NeighbourSearch&, const Kernel&,
@@ -17,7 +19,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   constexpr double kSmallestFraction = 0.1;
   const long n = static_cast<long>(particles.size());
   lambda.assign(n, scale.lambda);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.carries_pressure(i)) continue;
     double sum_w = 0.0;

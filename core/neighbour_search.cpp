@@ -9,6 +9,12 @@
 
 namespace mps {
 
+namespace {
+// Enough blocks that a thread that finishes early takes more, few enough that the room each region
+// keeps (64 pairs) stays small.
+constexpr std::size_t kBlocksPerThread = 8;
+}  // namespace
+
 void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, double radius,
                                 int dimension) {
   dimension_ = dimension;
@@ -133,7 +139,8 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
 #pragma omp parallel reduction(&& : fits)
   {
     std::vector<double> distance;  // of particle i's pairs
-    for (long t = omp_get_thread_num(); t < blocks; t += omp_get_num_threads()) {
+#pragma omp for schedule(dynamic, 1)
+    for (long t = 0; t < blocks; ++t) {
       const std::size_t limit = region_[t + 1];
       std::size_t k = region_[t];
       for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
@@ -175,7 +182,8 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
   bin_particles(position, type);
   begin_.resize(n);
   end_.resize(n);
-  const std::size_t blocks = static_cast<std::size_t>(omp_get_max_threads());
+  // Blocks taken by the threads as they finish (loop_schedule.hpp): several per thread.
+  const std::size_t blocks = kBlocksPerThread * static_cast<std::size_t>(omp_get_max_threads());
   if (used_.size() != blocks) {
     used_.assign(blocks, 0);
     region_.assign(blocks + 1, 0);

@@ -1,8 +1,9 @@
 // Cell-linked neighbour search, O(N): particles are binned in cells of side re,
 // each particle looks at the 3^d cells around its own. The result is a CSR list
 // (begin, end, indices) of all pairs closer than re, built in parallel in one pass:
-// each thread fills its own region of the list, sized from the last build with some
-// room (a region that overflows has the build repeated with larger ones).
+// the particles are cut into contiguous blocks, several per thread, each filling its own region
+// of the list, sized from the last build with some room (a region that overflows has the build
+// repeated with larger ones); a thread takes the next block when it finishes one.
 // Optionally it keeps the kernel weight w(r, re) of every pair for the radii the
 // operators use (cache_weights): every operator of a step reads the same w, so the
 // kernel is evaluated once per pair and radius instead of once per operator.

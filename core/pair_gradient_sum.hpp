@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "kernel.hpp"
+#include "loop_schedule.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
 
@@ -18,7 +19,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
   const long n = static_cast<long>(particles.size());
   const double factor = static_cast<double>(particles.dimension) / scale.n0;
   out.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     Result sum = Result::Zero();
     if (includes_particle(i)) {

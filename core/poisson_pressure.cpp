@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "loop_schedule.hpp"
 #include "resize_discarding.hpp"
 
 namespace mps {
@@ -69,7 +70,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
 
   matrix_.resize(rows, rows);
   std::vector<int> row_length(rows + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long r = 0; r < rows; ++r) {
     const int i = particle_of_row_[r];
     int count = 1;
@@ -95,7 +96,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
 #pragma omp parallel
   {
     std::vector<std::pair<int, double>> entries;  // one per thread, reused row after row
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kNeighbourLoopChunk)
   for (long r = 0; r < rows; ++r) {
     const int i = particle_of_row_[r];
     int* columns = matrix_.innerIndexPtr() + row_length[r];

@@ -1,5 +1,7 @@
 #include "poisson_source_highorder.hpp"
 
+#include "loop_schedule.hpp"
+
 namespace mps {
 
 void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vector<double>& source) const {
@@ -10,7 +12,7 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
   const double factor = -context.density / (scale.n0 * context.dt);
   const long n = static_cast<long>(p.size());
   source.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!p.carries_pressure(i)) continue;
     double rate = 0.0;  // (Dn/Dt)_i

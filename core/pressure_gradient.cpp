@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 
+#include "loop_schedule.hpp"
+
 namespace mps {
 
 namespace {
@@ -27,7 +29,7 @@ void PairwisePressureGradient::local_minimum(const Particles& particles, const N
   const long n = static_cast<long>(particles.size());
   pmin.resize(n);
   argmin.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     double best = particles.pressure[i];
     int where = static_cast<int>(i);
@@ -55,7 +57,7 @@ void PairwisePressureGradient::accelerate(const Particles& particles, const Neig
   const bool partner_term = adds_minimum_partner_term();
   const bool corrected = corrects_with_moment_matrix();
   acceleration.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     const Vec3& xi = particles.position[i];

@@ -6,6 +6,7 @@
 
 #include "errors.hpp"
 #include "gravity_ramp.hpp"
+#include "loop_schedule.hpp"
 #include "reference_values.hpp"
 #include "scene_builder.hpp"
 #include "time_step_limits.hpp"
@@ -155,7 +156,7 @@ void Simulation::compute_number_density() {
   const long n = static_cast<long>(particles_.size());
   const double re = scales_.number_density.re;
   const Kernel& kernel = *models_.kernel;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     double sum = 0.0;
     for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {

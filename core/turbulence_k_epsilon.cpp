@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "loop_schedule.hpp"
+
 namespace mps {
 
 namespace {
@@ -19,7 +21,7 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
   const long n = static_cast<long>(particles.size());
   const double factor = 2.0 * particles.dimension / (scale.lambda * scale.n0);
   out.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     double sum = 0.0;

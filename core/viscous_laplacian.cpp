@@ -1,5 +1,6 @@
 #include "viscous_laplacian.hpp"
 
+#include "loop_schedule.hpp"
 #include "reference_values.hpp"
 
 namespace mps {
@@ -9,7 +10,7 @@ void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& 
   const long n = static_cast<long>(particles.size());
   const int d = particles.dimension;
   laplacian.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     Vec3 sum = Vec3::Zero();

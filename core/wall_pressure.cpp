@@ -1,5 +1,7 @@
 #include "wall_pressure.hpp"
 
+#include "loop_schedule.hpp"
+
 namespace mps {
 
 void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
@@ -7,7 +9,7 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
   const long n = static_cast<long>(particles.size());
   extrapolated_.assign(n, 0.0);
   // Two passes: every wall value is made from the fluid's pressure alone, none from another wall's.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (particles.type[i] != ParticleType::wall) continue;
     double weights = 0.0, sum = 0.0;
