@@ -4,11 +4,14 @@ paper-original) at l0 = 0.012, 0.006, 0.003 m and a 3D dam break (cases/dam_brea
 particle-steps per second, time by phase (summary.json phases_s), linear-solver iterations, peak
 memory per particle, the speedup of 2 threads over 1 and the cost per particle-step relative to the
 coarsest run of the same preset and thread count. Not a test: it asserts nothing, and its numbers
-are only as quiet as the machine (the load average is printed with them).
+are only as quiet as the machine (the load average is printed with them). With --repeat N each
+configuration runs N times, the thread counts taking turns so that they see the same machine, and
+the table gives the fastest run of each (the one least slowed by other jobs: other work can only
+slow a run down) with the range of all N.
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
-       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive]
+       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive] [--repeat 1]
        [--set solver.linear_solver.preconditioner=two_level_aggregation ...]
 """
 import argparse
@@ -26,6 +29,7 @@ parser.add_argument("--threads", default="1,2")
 parser.add_argument("--l0-3d", type=float, default=0.0145, help="3D spacing: 0.0145 m gives about 300,000 particles")
 parser.add_argument("--steps-3d", type=int, default=5, help="steps of the 3D run")
 parser.add_argument("--no-3d", action="store_true")
+parser.add_argument("--repeat", type=int, default=1, help="runs of each configuration; the table gives the fastest")
 parser.add_argument("--wait-policy", default="", help="OMP_WAIT_POLICY of the runs (passive: threads sleep at "
                     "barriers; on a machine shared with other jobs, spinning threads wait for a time slice)")
 parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -85,15 +89,23 @@ with open("/proc/loadavg") as f:
 print(f"mps: {args.mps}; overrides: {' '.join(args.set) or '(none)'}; OMP_WAIT_POLICY={args.wait_policy or os.environ.get('OMP_WAIT_POLICY', '(unset)')}; "
       f"load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
       f"of `mps list`) / particles\n")
-header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "cost vs coarsest",
-          "speedup 2/1", "solver its mean / max", "solve [ms/step]", "bytes/particle"] + [f"{p} [s]" for p in PHASES]
+header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "range of runs",
+          "cost vs coarsest", "speedup 2/1", "solver its mean / max", "solve [ms/step]", "bytes/particle"] + \
+         [f"{p} [s]" for p in PHASES]
 print("| " + " | ".join(header) + " |")
 print("|" + "---|" * len(header))
 cost_of_coarsest = {}
 rate_one_thread = {}
+thread_counts = [int(t) for t in args.threads.split(",")]
 for case, preset, l0, dt, end in runs:
-    for threads in (int(t) for t in args.threads.split(",")):
-        s, rss = run(case, preset, l0, dt, end, threads)
+    tries = {threads: [] for threads in thread_counts}
+    for _ in range(args.repeat):
+        for threads in thread_counts:
+            tries[threads].append(run(case, preset, l0, dt, end, threads))
+    for threads in thread_counts:
+        s, _ = max(tries[threads], key=lambda t: t[0]["particle_steps_per_second"])
+        rss = max(r for _, r in tries[threads])
+        rates = [t[0]["particle_steps_per_second"] for t in tries[threads]]
         n = s["particles"]["total"]
         rate = s["particle_steps_per_second"]
         cost = 1.0 / rate if rate > 0 else float("nan")
@@ -106,7 +118,8 @@ for case, preset, l0, dt, end in runs:
         its = s["solver_iterations"]
         name = os.path.basename(os.path.dirname(case))
         cells = [name, preset or "(case)", f"{l0:g}", str(threads), str(n), str(s["steps"]), f"{rate:.3g}",
-                 f"{cost / cost_of_coarsest[key]:.2f}", speedup, f"{its['mean']:.1f} / {its['max']}",
+                 f"{min(rates):.3g}-{max(rates):.3g}", f"{cost / cost_of_coarsest[key]:.2f}", speedup,
+                 f"{its['mean']:.1f} / {its['max']}",
                  f"{1e3 * s['phases_s'].get('pressure_solve', 0.0) / max(s['steps'], 1):.2f}",
                  f"{(rss - base) / n:.0f}"] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
         print("| " + " | ".join(cells) + " |", flush=True)
