@@ -21,11 +21,9 @@ Vec3 moment_corrected(Eigen::Matrix3d moment, const Vec3& sum, int dimension, do
   return moment.inverse() * sum;
 }
 
-}  // namespace
-
-void PairwisePressureGradient::local_minimum(const Particles& particles, const NeighbourSearch& neighbours,
-                                             double re, std::vector<double>& pmin,
-                                             std::vector<int>& argmin) const {
+// Pmin_i and where it is: the least pressure over i and its pressure-carrying neighbours (eq. 16).
+void local_minimum(const Particles& particles, const NeighbourSearch& neighbours, double re,
+                   std::vector<double>& pmin, std::vector<int>& argmin) {
   const long n = static_cast<long>(particles.size());
   pmin.resize(n);
   argmin.resize(n);
@@ -48,14 +46,17 @@ void PairwisePressureGradient::local_minimum(const Particles& particles, const N
   }
 }
 
-void PairwisePressureGradient::accelerate(const Particles& particles, const NeighbourSearch& neighbours,
-                                          const Kernel& kernel, const OperatorScale& scale, double density,
-                                          std::vector<Vec3>& acceleration) const {
-  local_minimum(particles, neighbours, scale.re, pmin_, argmin_);
+}  // namespace
+
+template <typename Form>
+void PairwisePressureGradient<Form>::accelerate(const Particles& particles, const NeighbourSearch& neighbours,
+                                                const Kernel& kernel, const OperatorScale& scale, double density,
+                                                std::vector<Vec3>& acceleration) const {
+  static_assert(Form::kUsesMinimum || !Form::kAddsMinimumPartnerTerm, "the partner term needs Pmin");
+  if constexpr (Form::kUsesMinimum) local_minimum(particles, neighbours, scale.re, pmin_, argmin_);
+  const auto minimum = [&](long i) { return Form::kUsesMinimum ? pmin_[i] : 0.0; };
   const long n = static_cast<long>(particles.size());
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
-  const bool partner_term = adds_minimum_partner_term();
-  const bool corrected = corrects_with_moment_matrix();
   acceleration.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
@@ -70,20 +71,29 @@ void PairwisePressureGradient::accelerate(const Particles& particles, const Neig
       const Vec3 rij = particles.position[j] - xi;
       const double r = rij.norm();  // pair_distance
       if (r >= scale.re) continue;
-      const double f = pair_pressure(p_i, particles.pressure[j], pmin_[i], pmin_[j]);
+      const double f = Form::pair_pressure(p_i, particles.pressure[j], minimum(i), minimum(j));
       const double w = neighbours.weight(particles.position, i, k, kernel, scale.re);
       sum += f * w / (r * r) * rij;
-      if (corrected) moment += w / (r * r) * rij * rij.transpose();
+      if constexpr (Form::kCorrectsWithMomentMatrix) moment += w / (r * r) * rij * rij.transpose();
     }
-    if (corrected) sum = moment_corrected(moment, sum, particles.dimension, scale.n0);
-    const int m = argmin_[i];
-    if (partner_term && m != static_cast<int>(i)) {
-      const Vec3 rim = particles.position[m] - xi;
-      const double r = rim.norm();
-      sum += (p_i - pmin_[i]) * kernel.weight(r, scale.re) / (r * r) * rim;
+    if constexpr (Form::kCorrectsWithMomentMatrix) sum = moment_corrected(moment, sum, particles.dimension, scale.n0);
+    if constexpr (Form::kAddsMinimumPartnerTerm) {
+      const int m = argmin_[i];
+      if (m != static_cast<int>(i)) {
+        const Vec3 rim = particles.position[m] - xi;
+        const double r = rim.norm();
+        sum += (p_i - pmin_[i]) * kernel.weight(r, scale.re) / (r * r) * rim;
+      }
     }
     acceleration[i] = factor * sum;
   }
 }
+
+template class PairwisePressureGradient<GradientStandard>;
+template class PairwisePressureGradient<GradientStandardCorrected>;
+template class PairwisePressureGradient<GradientPmin>;
+template class PairwisePressureGradient<GradientRepulsiveSum>;
+template class PairwisePressureGradient<GradientKhayyerGotoh>;
+template class PairwisePressureGradient<GradientSanchezMondragon>;
 
 }  // namespace mps

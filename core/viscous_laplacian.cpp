@@ -5,10 +5,10 @@
 
 namespace mps {
 
-void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-                             const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
+template <typename WeightOf>
+void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSearch& neighbours,
+                                 const OperatorScale& scale, WeightOf weight_of, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
-  const int d = particles.dimension;
   laplacian.assign(n, Vec3::Zero());
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
@@ -17,11 +17,25 @@ void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& 
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
       if (particles.type[j] == ParticleType::lost || !neighbours.within(particles.position, i, k, scale.re)) continue;
-      sum += pair_weight_of(neighbours, particles.position, i, k, kernel, scale.re, d) *
-             (particles.velocity[j] - particles.velocity[i]);
+      sum += weight_of(i, k) * (particles.velocity[j] - particles.velocity[i]);
     }
     laplacian[i] = factor_ * sum;
   }
+}
+
+void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                             const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
+  const int d = particles.dimension;
+  sum_pairs(particles, neighbours, scale, [&](std::size_t i, std::size_t k) {
+    return pair_weight(kernel, pair_distance(particles.position, i, neighbours.neighbour(k)), scale.re, d);
+  }, laplacian);
+}
+
+void LaplacianStandard::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+                              const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
+  sum_pairs(particles, neighbours, scale, [&](std::size_t i, std::size_t k) {
+    return neighbours.weight(particles.position, i, k, kernel, scale.re);
+  }, laplacian);
 }
 
 void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, int dimension) {
@@ -31,11 +45,6 @@ void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, in
 
 double LaplacianStandard::pair_weight(const Kernel& kernel, double r, double re, int) const {
   return kernel.weight(r, re);
-}
-
-double LaplacianStandard::pair_weight_of(const NeighbourSearch& neighbours, const std::vector<Vec3>& position,
-                                         std::size_t i, std::size_t k, const Kernel& kernel, double re, int) const {
-  return neighbours.weight(position, i, k, kernel, re);
 }
 
 void LatticeCalibratedLaplacian::calibrate(const Kernel& kernel, double re, double l0, int dimension) {

@@ -24,18 +24,16 @@ class ViscousLaplacian {
 class PairSumLaplacian : public ViscousLaplacian {
  public:
   void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-             const OperatorScale& scale, std::vector<Vec3>& laplacian) const final;
+             const OperatorScale& scale, std::vector<Vec3>& laplacian) const override;
   // g(r) of the paper's sum (without its constant prefactor).
   virtual double pair_weight(const Kernel& kernel, double r, double re, int dimension) const = 0;
-  // g of the pair k of particle i in the neighbour list; a model whose g is w reads the list's
-  // stored weight.
-  virtual double pair_weight_of(const NeighbourSearch& neighbours, const std::vector<Vec3>& position, std::size_t i,
-                                std::size_t k, const Kernel& kernel, double re, int dimension) const {
-    return pair_weight(kernel, pair_distance(position, i, neighbours.neighbour(k)), re, dimension);
-  }
   double factor() const { return factor_; }
 
  protected:
+  // The sum with g of pair k of particle i given by weight_of(i, k).
+  template <typename WeightOf>
+  void sum_pairs(const Particles& particles, const NeighbourSearch& neighbours, const OperatorScale& scale,
+                 WeightOf weight_of, std::vector<Vec3>& laplacian) const;
   double factor_ = 0.0;
 };
 
@@ -45,8 +43,9 @@ class LaplacianStandard final : public PairSumLaplacian {
  public:
   void calibrate(const Kernel& kernel, double re, double l0, int dimension) override;
   double pair_weight(const Kernel& kernel, double r, double re, int dimension) const override;
-  double pair_weight_of(const NeighbourSearch& neighbours, const std::vector<Vec3>& position, std::size_t i,
-                        std::size_t k, const Kernel& kernel, double re, int dimension) const override;
+  // g = w: the neighbour list's stored weights, read in the loop (no call per pair).
+  void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+             const OperatorScale& scale, std::vector<Vec3>& laplacian) const override;
 };
 
 // Laplacians whose raw lattice value of lap(x^2) is far from the exact 2 (EQUATIONS.md tables
