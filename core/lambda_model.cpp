@@ -19,6 +19,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   constexpr double kSmallestFraction = 0.1;
   const long n = static_cast<long>(particles.size());
   lambda.assign(n, scale.lambda);
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.carries_pressure(i)) continue;
@@ -27,7 +28,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
       if (particles.type[j] == ParticleType::lost || !neighbours.within(particles.position, i, k, scale.re)) continue;
-      const double w = neighbours.weight(particles.position, i, k, kernel, scale.re);
+      const double w = weight(particles.position, i, k);
       sum_w += w;
       sum_u2w += (velocity[j] - velocity[i]).squaredNorm() * w;
     }

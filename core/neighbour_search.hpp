@@ -18,6 +18,8 @@
 
 namespace mps {
 
+class PairWeights;
+
 class NeighbourSearch {
  public:
   // Domain box of the cell grid; particles outside it must be marked lost first.
@@ -37,10 +39,8 @@ class NeighbourSearch {
   // Whether pair k of particle i is closer than re at `position` (those of the last build() or
   // refresh()): every listed pair is closer than radius(), so only a smaller re needs the distance.
   bool within(const std::vector<Vec3>& position, std::size_t i, std::size_t k, double re) const;
-  // kernel.weight(r_ij, re) of pair k of particle i at `position`: the stored value when re is a
-  // cached radius of this kernel, computed otherwise (the same number either way).
-  double weight(const std::vector<Vec3>& position, std::size_t i, std::size_t k, const Kernel& kernel,
-                double re) const;
+  // kernel.weight(r_ij, re) of the listed pairs, looked up once per operator (PairWeights below).
+  PairWeights weights(const Kernel& kernel, double re) const;
   bool contains(const Vec3& x) const;
 
  private:
@@ -82,14 +82,32 @@ inline bool NeighbourSearch::within(const std::vector<Vec3>& position, std::size
   return re >= radius_ || pair_distance(position, i, index_[k]) < re;
 }
 
-inline double NeighbourSearch::weight(const std::vector<Vec3>& position, std::size_t i, std::size_t k,
-                                      const Kernel& kernel, double re) const {
+// kernel.weight(r_ij, re) of pair k of particle i at `position` (those of the last build() or
+// refresh()): the stored value when re is a cached radius of this kernel, computed otherwise (the
+// same number either way). The lookup of the stored array is done once, not once per pair.
+class PairWeights {
+ public:
+  PairWeights(const double* stored, const int* index, const Kernel& kernel, double re)
+      : stored_(stored), index_(index), kernel_(kernel), re_(re) {}
+  double operator()(const std::vector<Vec3>& position, std::size_t i, std::size_t k) const {
+    return stored_ ? stored_[k] : kernel_.weight(pair_distance(position, i, index_[k]), re_);
+  }
+
+ private:
+  const double* stored_;
+  const int* index_;
+  const Kernel& kernel_;
+  double re_;
+};
+
+inline PairWeights NeighbourSearch::weights(const Kernel& kernel, double re) const {
+  const double* stored = nullptr;
   if (&kernel == kernel_) {
     for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
-      if (weight_radius_[s] == re) return weight_[s][k];
+      if (weight_radius_[s] == re) stored = weight_[s].data();
     }
   }
-  return kernel.weight(pair_distance(position, i, index_[k]), re);
+  return PairWeights(stored, index_.data(), kernel, re);
 }
 
 }  // namespace mps

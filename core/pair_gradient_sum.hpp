@@ -19,6 +19,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
   const long n = static_cast<long>(particles.size());
   const double factor = static_cast<double>(particles.dimension) / scale.n0;
   out.resize(n);
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     Result sum = Result::Zero();
@@ -29,7 +30,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
         const Vec3 rij = particles.position[j] - particles.position[i];
         const double r = rij.norm();  // pair_distance
         if (r >= scale.re || r <= 0.0) continue;
-        sum += (neighbours.weight(particles.position, i, k, kernel, scale.re) / (r * r)) * term(i, j, rij);
+        sum += (weight(particles.position, i, k) / (r * r)) * term(i, j, rij);
       }
     }
     out[i] = factor * sum;

@@ -93,6 +93,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
   std::copy(row_length.begin(), row_length.end(), matrix_.outerIndexPtr());
   rhs_.resize(rows);
 
+  const PairWeights weight = nb.weights(context.kernel, lap.re);
 #pragma omp parallel
   {
     std::vector<std::pair<int, double>> entries;  // one per thread, reused row after row
@@ -109,7 +110,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const int j = nb.neighbour(k);
       if (!couples(context, i, j) || !nb.within(p.position, i, k, lap.re)) continue;
-      const double a = coefficient * nb.weight(p.position, i, k, context.kernel, lap.re);
+      const double a = coefficient * weight(p.position, i, k);
       diagonal += a;
       if (row_of_[j] >= 0) entries.emplace_back(row_of_[j], -a);
       if (hydrostatic_moment) rhs += a * context.density * context.gravity.dot(p.position[i] - p.position[j]);

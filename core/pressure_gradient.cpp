@@ -58,6 +58,7 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
   const long n = static_cast<long>(particles.size());
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
   acceleration.assign(n, Vec3::Zero());
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
@@ -72,7 +73,7 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
       const double r = rij.norm();  // pair_distance
       if (r >= scale.re) continue;
       const double f = Form::pair_pressure(p_i, particles.pressure[j], minimum(i), minimum(j));
-      const double w = neighbours.weight(particles.position, i, k, kernel, scale.re);
+      const double w = weight(particles.position, i, k);
       sum += f * w / (r * r) * rij;
       if constexpr (Form::kCorrectsWithMomentMatrix) moment += w / (r * r) * rij * rij.transpose();
     }

@@ -155,13 +155,13 @@ void Simulation::advance_to(double t, const std::function<void()>& after_step) {
 void Simulation::compute_number_density() {
   const long n = static_cast<long>(particles_.size());
   const double re = scales_.number_density.re;
-  const Kernel& kernel = *models_.kernel;
+  const PairWeights weight = neighbours_.weights(*models_.kernel, re);
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     double sum = 0.0;
     for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {
       if (particles_.type[neighbours_.neighbour(k)] == ParticleType::lost) continue;
-      sum += neighbours_.weight(particles_.position, i, k, kernel, re);
+      sum += weight(particles_.position, i, k);
     }
     particles_.number_density[i] = sum;
   }

@@ -21,6 +21,7 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
   const long n = static_cast<long>(particles.size());
   const double factor = 2.0 * particles.dimension / (scale.lambda * scale.n0);
   out.assign(n, 0.0);
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
@@ -30,7 +31,7 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
       if (!particles.is_fluid(j)) continue;  // no flux through walls
       if (!neighbours.within(particles.position, i, k, scale.re)) continue;
       const double gamma = (eddy_viscosity_[i] + eddy_viscosity_[j]) / (2.0 * sigma);
-      sum += gamma * (field[j] - field[i]) * neighbours.weight(particles.position, i, k, kernel, scale.re);
+      sum += gamma * (field[j] - field[i]) * weight(particles.position, i, k);
     }
     out[i] = factor * sum;
   }

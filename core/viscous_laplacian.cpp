@@ -33,9 +33,9 @@ void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& 
 
 void LaplacianStandard::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                               const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
-  sum_pairs(particles, neighbours, scale, [&](std::size_t i, std::size_t k) {
-    return neighbours.weight(particles.position, i, k, kernel, scale.re);
-  }, laplacian);
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
+  sum_pairs(particles, neighbours, scale, [&](std::size_t i, std::size_t k) { return weight(particles.position, i, k); },
+            laplacian);
 }
 
 void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, int dimension) {

@@ -8,6 +8,7 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
                                     const OperatorScale& scale, double density, const Vec3& gravity) const {
   const long n = static_cast<long>(particles.size());
   extrapolated_.assign(n, 0.0);
+  const PairWeights weight = neighbours.weights(kernel, scale.re);
   // Two passes: every wall value is made from the fluid's pressure alone, none from another wall's.
 #pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
   for (long i = 0; i < n; ++i) {
@@ -16,7 +17,7 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
       if (!particles.is_fluid(j) || !neighbours.within(particles.position, i, k, scale.re)) continue;
-      const double w = neighbours.weight(particles.position, i, k, kernel, scale.re);
+      const double w = weight(particles.position, i, k);
       weights += w;
       sum += w * (particles.pressure[j] + density * gravity.dot(particles.position[i] - particles.position[j]));
     }

@@ -154,7 +154,7 @@ TEST_P(Operators, RefreshKeepsThePairsStillWithinTheRadiusInOrder) {
     for (std::size_t k = block.neighbours.begin(i); k < block.neighbours.end(i); ++k) {
       found.push_back(block.neighbours.neighbour(k));
       const double w = block.kernel.weight(mps::pair_distance(x, i, block.neighbours.neighbour(k)), radius);
-      ASSERT_EQ(block.neighbours.weight(x, i, k, block.kernel, radius), w) << "particle " << i;
+      ASSERT_EQ(block.neighbours.weights(block.kernel, radius)(x, i, k), w) << "particle " << i;
     }
     ASSERT_EQ(found, kept) << "particle " << i;
   }
