@@ -88,12 +88,13 @@ void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std
   const long cells = static_cast<long>(cell_start_.size()) - 1;
   const long threads = omp_get_max_threads();
   particle_cell_.resize(static_cast<std::size_t>(n));
-  block_slot_.assign(static_cast<std::size_t>(threads * cells), 0);
+  block_slot_.resize(static_cast<std::size_t>(threads * cells));
 #pragma omp parallel num_threads(static_cast<int>(threads))
   {
     const long t = omp_get_thread_num();
     const long first = n * t / threads, last = n * (t + 1) / threads;
     long* slot = block_slot_.data() + t * cells;
+    std::fill(slot, slot + cells, 0L);
     for (long i = first; i < last; ++i) {
       particle_cell_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]);
       if (particle_cell_[i] >= 0) ++slot[particle_cell_[i]];
@@ -201,10 +202,10 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
 // The binning is rebuilt by every build() and read by nothing else: freed here, it is not held
 // during the pressure solve, where the run's memory peaks (36 B per particle).
 void NeighbourSearch::release_binning() {
-  std::vector<int>().swap(cell_particles_);
-  std::vector<Vec3>().swap(cell_position_);
-  std::vector<long>().swap(particle_cell_);
-  std::vector<long>().swap(block_slot_);
+  UninitialisedVector<int>().swap(cell_particles_);
+  UninitialisedVector<Vec3>().swap(cell_position_);
+  UninitialisedVector<long>().swap(particle_cell_);
+  UninitialisedVector<long>().swap(block_slot_);
 }
 
 void NeighbourSearch::refresh(const std::vector<Vec3>& position) {

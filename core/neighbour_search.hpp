@@ -15,6 +15,7 @@
 
 #include "kernel.hpp"
 #include "particles.hpp"
+#include "uninitialised_allocator.hpp"
 
 namespace mps {
 
@@ -58,10 +59,11 @@ class NeighbourSearch {
   Vec3 origin_ = Vec3::Zero();
   long cells_[3] = {1, 1, 1};
   std::vector<long> cell_start_;
-  std::vector<long> block_slot_;  // binning: per thread's block of particles and cell, its next slot
-  std::vector<int> cell_particles_;
-  std::vector<Vec3> cell_position_;  // positions in cell order: the candidate scan reads memory in sequence
-  std::vector<long> particle_cell_;
+  // The binning, rebuilt by every build(), written in full on the threads (no zero fill first).
+  UninitialisedVector<long> block_slot_;  // per thread's block of particles and cell, its next slot
+  UninitialisedVector<int> cell_particles_;
+  UninitialisedVector<Vec3> cell_position_;  // positions in cell order: the candidate scan reads memory in sequence
+  UninitialisedVector<long> particle_cell_;
   std::vector<std::size_t> begin_, end_;
   std::vector<std::size_t> region_;  // thread t writes pairs region_[t] .. region_[t + 1] - 1
   std::vector<std::size_t> used_;    // pairs each region needed in the last fill
