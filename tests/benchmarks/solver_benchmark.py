@@ -7,11 +7,13 @@ coarsest run of the same preset and thread count. Not a test: it asserts nothing
 are only as quiet as the machine (the load average is printed with them). With --repeat N each
 configuration runs N times, the thread counts taking turns so that they see the same machine, and
 the table gives the fastest run of each (the one least slowed by other jobs: other work can only
-slow a run down) with the range of all N.
+slow a run down) with the range of all N. With --independent-pair each round also runs two one-thread
+copies at once: their summed rate over the fastest one-thread run is the 2-thread speedup that work
+sharing nothing but the machine gets, the ceiling to read the solver's speedup against.
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
-       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive] [--repeat 1]
+       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive] [--repeat 1] [--independent-pair] [--huge-pages]
        [--set solver.linear_solver.preconditioner=two_level_aggregation ...]
 """
 import argparse
@@ -30,6 +32,11 @@ parser.add_argument("--l0-3d", type=float, default=0.0145, help="3D spacing: 0.0
 parser.add_argument("--steps-3d", type=int, default=5, help="steps of the 3D run")
 parser.add_argument("--no-3d", action="store_true")
 parser.add_argument("--repeat", type=int, default=1, help="runs of each configuration; the table gives the fastest")
+parser.add_argument("--huge-pages", action="store_true",
+                    help="run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (malloc's memory in transparent huge pages)")
+parser.add_argument("--independent-pair", action="store_true",
+                    help="also run two one-thread copies at once (in turn with the others) and print their summed "
+                    "rate over one alone: the machine's own ceiling for a 2-thread speedup")
 parser.add_argument("--wait-policy", default="", help="OMP_WAIT_POLICY of the runs (passive: threads sleep at "
                     "barriers; on a machine shared with other jobs, spinning threads wait for a time slice)")
 parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -50,23 +57,50 @@ def peak_rss_bytes(command, env):
     return child.returncode, usage.ru_maxrss * 1024  # Linux reports kilobytes
 
 
-def run(case, preset, l0, dt, end, threads):
+def command_of(case, preset, l0, dt, end, out):
+    command = [args.mps, "run", case, "--out", out, "--quiet", "--set", f"l0={l0}", "--set", f"time.dt={dt}",
+               "--set", f"time.end={end}", "--set", f"time.output_interval={end}"]
+    if preset:
+        command += ["--preset", preset]
+    for override in args.set:
+        command += ["--set", override]
+    return command
+
+
+def environment(threads):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     if args.wait_policy:
         env["OMP_WAIT_POLICY"] = args.wait_policy
+    if args.huge_pages:
+        env["GLIBC_TUNABLES"] = ":".join(filter(None, [env.get("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=1"]))
+    return env
+
+
+def summary_of(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def run(case, preset, l0, dt, end, threads):
     with tempfile.TemporaryDirectory() as out:
-        command = [args.mps, "run", case, "--out", out, "--quiet", "--set", f"l0={l0}", "--set", f"time.dt={dt}",
-                   "--set", f"time.end={end}", "--set", f"time.output_interval={end}"]
-        if preset:
-            command += ["--preset", preset]
-        for override in args.set:
-            command += ["--set", override]
-        code, rss = peak_rss_bytes(command, env)
-        with open(os.path.join(out, "summary.json")) as f:
-            summary = json.load(f)
+        code, rss = peak_rss_bytes(command_of(case, preset, l0, dt, end, out), environment(threads))
+        summary = summary_of(out)
     if code != 0:
         print(f"<!-- {case} {preset} l0={l0}: exit {code}, {summary['status']} -->")
     return summary, rss
+
+
+def run_independent_pair(case, preset, l0, dt, end):
+    """Two one-thread runs of the case at the same time: their summed particle-steps per second. Against
+    one run alone it is what this machine's two cores give work that shares nothing but the hardware
+    (caches, memory bandwidth, and on a virtual machine whatever else the host runs): the ceiling of a
+    2-thread speedup."""
+    with tempfile.TemporaryDirectory() as first, tempfile.TemporaryDirectory() as second:
+        children = [subprocess.Popen(command_of(case, preset, l0, dt, end, out), env=environment(1),
+                                     stdout=subprocess.DEVNULL) for out in (first, second)]
+        for child in children:
+            child.wait()
+        return sum(summary_of(out)["particle_steps_per_second"] for out in (first, second))
 
 
 def baseline_rss():
@@ -86,11 +120,11 @@ if not args.no_3d:
 base = baseline_rss()
 with open("/proc/loadavg") as f:
     load = " ".join(f.read().split()[:3])
-print(f"mps: {args.mps}; overrides: {' '.join(args.set) or '(none)'}; OMP_WAIT_POLICY={args.wait_policy or os.environ.get('OMP_WAIT_POLICY', '(unset)')}; "
+print(f"mps: {args.mps}; overrides: {' '.join(args.set) or '(none)'}; huge pages: {'yes' if args.huge_pages else 'no'}; OMP_WAIT_POLICY={args.wait_policy or os.environ.get('OMP_WAIT_POLICY', '(unset)')}; "
       f"load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
       f"of `mps list`) / particles\n")
 header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "range of runs",
-          "cost vs coarsest", "speedup 2/1", "solver its mean / max", "solve [ms/step]", "bytes/particle"] + \
+          "cost vs coarsest", "speedup 2/1", "two 1-thread runs at once / one", "solver its mean / max", "solve [ms/step]", "bytes/particle"] + \
          [f"{p} [s]" for p in PHASES]
 print("| " + " | ".join(header) + " |")
 print("|" + "---|" * len(header))
@@ -99,9 +133,12 @@ rate_one_thread = {}
 thread_counts = [int(t) for t in args.threads.split(",")]
 for case, preset, l0, dt, end in runs:
     tries = {threads: [] for threads in thread_counts}
+    pair_rates = []
     for _ in range(args.repeat):
         for threads in thread_counts:
             tries[threads].append(run(case, preset, l0, dt, end, threads))
+        if args.independent_pair:
+            pair_rates.append(run_independent_pair(case, preset, l0, dt, end))
     for threads in thread_counts:
         s, _ = max(tries[threads], key=lambda t: t[0]["particle_steps_per_second"])
         rss = max(r for _, r in tries[threads])
@@ -115,10 +152,11 @@ for case, preset, l0, dt, end in runs:
             rate_one_thread[(case, preset, l0)] = rate
         one = rate_one_thread.get((case, preset, l0))
         speedup = f"{rate / one:.2f}" if one and threads != 1 else ""
+        ceiling = f"{max(pair_rates) / one:.2f}" if pair_rates and one and threads != 1 else ""
         its = s["solver_iterations"]
         name = os.path.basename(os.path.dirname(case))
         cells = [name, preset or "(case)", f"{l0:g}", str(threads), str(n), str(s["steps"]), f"{rate:.3g}",
-                 f"{min(rates):.3g}-{max(rates):.3g}", f"{cost / cost_of_coarsest[key]:.2f}", speedup,
+                 f"{min(rates):.3g}-{max(rates):.3g}", f"{cost / cost_of_coarsest[key]:.2f}", speedup, ceiling,
                  f"{its['mean']:.1f} / {its['max']}",
                  f"{1e3 * s['phases_s'].get('pressure_solve', 0.0) / max(s['steps'], 1):.2f}",
                  f"{(rss - base) / n:.0f}"] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]

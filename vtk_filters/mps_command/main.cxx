@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "commands.h"
-#include "huge_page_malloc.h"
 
 namespace {
 constexpr const char* kUsage =
@@ -30,10 +29,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
-  if (command == "run") {
-    restart_with_huge_page_malloc(argv);
-    return mps_run(args);
-  }
+  if (command == "run") return mps_run(args);
   if (command == "list") return mps_list(args);
   if (command == "particles") return mps_particles(args);
   if (command == "--help" || command == "-h" || command == "help") {
