@@ -65,7 +65,7 @@ class NeighbourSearch {
   UninitialisedVector<Vec3> cell_position_;  // positions in cell order: the candidate scan reads memory in sequence
   UninitialisedVector<long> particle_cell_;
   std::vector<std::size_t> begin_, end_;
-  std::vector<std::size_t> region_;  // thread t writes pairs region_[t] .. region_[t + 1] - 1
+  std::vector<std::size_t> region_;  // block t writes pairs region_[t] .. region_[t + 1] - 1
   std::vector<std::size_t> used_;    // pairs each region needed in the last fill
   std::vector<int> index_;
   const Kernel* kernel_ = nullptr;

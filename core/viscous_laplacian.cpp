@@ -23,8 +23,9 @@ void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSear
   }
 }
 
-void PairSumLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-                             const OperatorScale& scale, std::vector<Vec3>& laplacian) const {
+void LatticeCalibratedLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours,
+                                       const Kernel& kernel, const OperatorScale& scale,
+                                       std::vector<Vec3>& laplacian) const {
   const int d = particles.dimension;
   sum_pairs(particles, neighbours, scale, [&](std::size_t i, std::size_t k) {
     return pair_weight(kernel, pair_distance(particles.position, i, neighbours.neighbour(k)), scale.re, d);
@@ -41,10 +42,6 @@ void LaplacianStandard::apply(const Particles& particles, const NeighbourSearch&
 void LaplacianStandard::calibrate(const Kernel& kernel, double re, double l0, int dimension) {
   const LatticeSums sums = lattice_sums(kernel, re, l0, dimension);
   factor_ = 2.0 * dimension / (sums.lambda * sums.n0);  // eq. 14
-}
-
-double LaplacianStandard::pair_weight(const Kernel& kernel, double r, double re, int) const {
-  return kernel.weight(r, re);
 }
 
 void LatticeCalibratedLaplacian::calibrate(const Kernel& kernel, double re, double l0, int dimension) {

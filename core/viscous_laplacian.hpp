@@ -23,10 +23,6 @@ class ViscousLaplacian {
 // The pair-sum family: <lap u>_i = factor sum_j g(r_ij) (u_j - u_i), each model saying its g.
 class PairSumLaplacian : public ViscousLaplacian {
  public:
-  void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-             const OperatorScale& scale, std::vector<Vec3>& laplacian) const override;
-  // g(r) of the paper's sum (without its constant prefactor).
-  virtual double pair_weight(const Kernel& kernel, double r, double re, int dimension) const = 0;
   double factor() const { return factor_; }
 
  protected:
@@ -42,7 +38,6 @@ class PairSumLaplacian : public ViscousLaplacian {
 class LaplacianStandard final : public PairSumLaplacian {
  public:
   void calibrate(const Kernel& kernel, double re, double l0, int dimension) override;
-  double pair_weight(const Kernel& kernel, double r, double re, int dimension) const override;
   // g = w: the neighbour list's stored weights, read in the loop (no call per pair).
   void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
              const OperatorScale& scale, std::vector<Vec3>& laplacian) const override;
@@ -54,6 +49,10 @@ class LaplacianStandard final : public PairSumLaplacian {
 class LatticeCalibratedLaplacian : public PairSumLaplacian {
  public:
   void calibrate(const Kernel& kernel, double re, double l0, int dimension) final;
+  void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
+             const OperatorScale& scale, std::vector<Vec3>& laplacian) const final;
+  // g(r) of the paper's sum (without its constant prefactor).
+  virtual double pair_weight(const Kernel& kernel, double r, double re, int dimension) const = 0;
   // The paper's uncalibrated lap(x^2) on the lattice (the EQUATIONS.md tables); 2 is exact.
   double raw_lattice_value() const { return raw_lattice_value_; }
 
