@@ -16,6 +16,7 @@
 #include "case_reader.hpp"
 #include "commands.h"
 #include "errors.hpp"
+#include "malloc_policy.h"
 #include "mpsCaseLoader.h"
 #include "mpsRunOutput.h"
 #include "probe_sampler.h"
@@ -122,6 +123,7 @@ int mps_run(const std::vector<std::string>& args) {
     return 2;
   }
   mps::Simulation& sim = *simulation;
+  keep_step_arrays_on_the_heap(sim.particles().size());  // malloc_policy.h
   if (arguments.out.empty()) {
     arguments.out = "out/" + sim.spec().name + (arguments.request.preset.empty() ? "" : "-" + arguments.request.preset);
   }
