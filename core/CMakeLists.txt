@@ -22,6 +22,7 @@ add_library(mps_core
   lambda_model.cpp
   linear_solver_cholmod.cpp
   linear_solver_iterative.cpp
+  loop_schedule.cpp
   neighbour_search.cpp
   particles.cpp
   poisson_pressure.cpp

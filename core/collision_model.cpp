@@ -14,7 +14,7 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
   // number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     const Vec3 xi = particles.position[i] + ahead * particles.velocity[i];
@@ -42,7 +42,7 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
 void CollisionWallSurface::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {
   const long n = static_cast<long>(particles.size());
   // Each particle reads only its own position and the fixed walls': no pass of its own is needed.
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     const Vec3 du = wall_change(particles, neighbours, i, particles.position[i]);

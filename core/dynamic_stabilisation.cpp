@@ -16,7 +16,7 @@ void DynamicStabilisation::after_correction(Particles& particles, const Neighbou
   const long n = static_cast<long>(particles.size());
   change_.assign(n, Vec3::Zero());
   // All changes from the positions at r^{n+1} before any particle moves (pairwise antisymmetric).
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     Vec3 du = Vec3::Zero();

@@ -26,7 +26,7 @@ FreeSurfaceNeighbourCount::FreeSurfaceNeighbourCount(double beta, double re_over
 void FreeSurfaceNeighbourCount::flag(Particles& particles, const NeighbourSearch& neighbours,
                                      const OperatorScale& scale) const {
   const long n = static_cast<long>(particles.size());
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     const double density = particles.number_density[i];
     bool surface = false;

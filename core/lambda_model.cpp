@@ -20,7 +20,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   const long n = static_cast<long>(particles.size());
   lambda.assign(n, scale.lambda);
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.carries_pressure(i)) continue;
     double sum_w = 0.0;

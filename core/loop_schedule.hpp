@@ -1,14 +1,25 @@
 // How the particle loops that visit each particle's neighbours are shared among OpenMP threads:
-// in chunks of kNeighbourLoopChunk particles, each taken by the next thread that is free
-// (schedule(dynamic, kNeighbourLoopChunk)). The work per particle varies along the index (walls and
-// dummies skip most loops, the fluid's surface has fewer neighbours), and on a shared machine one
-// core can run slower than another: with equal static shares the faster thread waited at the end
-// of each loop. Each particle's result is computed the same way whichever thread takes it, so
-// these loops' results do not depend on the schedule.
+// `schedule(runtime)`, so that OMP_SCHEDULE chooses, and static (equal contiguous shares) where it
+// is not set (use_default_loop_schedule, called when a Simulation is built; libgomp's own default
+// would be dynamic with chunks of one particle).
+//
+// Static keeps each particle on the same thread from loop to loop, so that the fields a thread
+// writes in one loop are in its own core's cache when it reads them in the next: on this 2-core
+// machine 3.5 % more particle-steps a second than dynamic chunks of 256 (paper-divergence dam break
+// at l0 0.006, two threads: 9.34-9.56e5 against 9.07-9.23e5, three runs each, alternating). On a
+// host whose cores run at unequal speeds the faster thread waits at the end of each loop; there
+// OMP_SCHEDULE=dynamic,256 lets the threads take chunks as they finish (measured at another time:
+// one thread's loops took 40-80 % more samples than the other's, and the dynamic chunks gained).
+// Each particle's result is computed the same way whichever thread takes it, so these loops'
+// results do not depend on the schedule.
 #pragma once
 
 namespace mps {
 
-constexpr int kNeighbourLoopChunk = 256;
+// Sets the calling thread's run-time schedule to static unless OMP_SCHEDULE is set (not empty).
+void use_default_loop_schedule();
+
+// Whether the calling thread's run-time schedule is static.
+bool loops_share_statically();
 
 }  // namespace mps

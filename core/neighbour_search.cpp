@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "loop_schedule.hpp"
 #include "resize_discarding.hpp"
 
 namespace mps {
@@ -133,15 +134,18 @@ void NeighbourSearch::store_weights(std::size_t first, const std::vector<double>
 }
 
 // Blocks of particles, one per region: contiguous, so that each block's pairs stay in index order.
+// Shared among the threads as the particle loops are (loop_schedule.hpp): in contiguous runs of
+// blocks where those are static, so that a particle's pairs are written by the thread that reads
+// them; else taken one by one as threads finish.
 bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
   const long n = static_cast<long>(position.size());
   const long blocks = static_cast<long>(used_.size());
+  const bool in_runs = loops_share_statically();
   bool fits = true;
 #pragma omp parallel reduction(&& : fits)
   {
     std::vector<double> distance;  // of particle i's pairs
-#pragma omp for schedule(dynamic, 1)
-    for (long t = 0; t < blocks; ++t) {
+    const auto fill_block = [&](long t) {
       const std::size_t limit = region_[t + 1];
       std::size_t k = region_[t];
       for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
@@ -164,6 +168,13 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
       }
       used_[t] = k - region_[t];
       fits = fits && k <= limit;
+    };
+    if (in_runs) {
+#pragma omp for schedule(static)
+      for (long t = 0; t < blocks; ++t) fill_block(t);
+    } else {
+#pragma omp for schedule(dynamic, 1)
+      for (long t = 0; t < blocks; ++t) fill_block(t);
     }
   }
   return fits;
@@ -183,7 +194,7 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
   bin_particles(position, type);
   begin_.resize(n);
   end_.resize(n);
-  // Blocks taken by the threads as they finish (loop_schedule.hpp): several per thread.
+  // Several blocks per thread, for threads that take them as they finish (fill_regions).
   const std::size_t blocks = kBlocksPerThread * static_cast<std::size_t>(omp_get_max_threads());
   if (used_.size() != blocks) {
     used_.assign(blocks, 0);

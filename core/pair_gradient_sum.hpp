@@ -20,7 +20,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
   const double factor = static_cast<double>(particles.dimension) / scale.n0;
   out.resize(n);
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     Result sum = Result::Zero();
     if (includes_particle(i)) {

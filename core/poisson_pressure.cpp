@@ -70,7 +70,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
 
   matrix_.resize(rows, rows);
   std::vector<int> row_length(rows + 1, 0);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long r = 0; r < rows; ++r) {
     const int i = particle_of_row_[r];
     int count = 1;
@@ -97,7 +97,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
 #pragma omp parallel
   {
     std::vector<std::pair<int, double>> entries;  // one per thread, reused row after row
-#pragma omp for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp for schedule(runtime)
   for (long r = 0; r < rows; ++r) {
     const int i = particle_of_row_[r];
     int* columns = matrix_.innerIndexPtr() + row_length[r];

@@ -12,7 +12,7 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
   const double factor = -context.density / (scale.n0 * context.dt);
   const long n = static_cast<long>(p.size());
   source.assign(n, 0.0);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!p.carries_pressure(i)) continue;
     double rate = 0.0;  // (Dn/Dt)_i

@@ -27,7 +27,7 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
   const long n = static_cast<long>(particles.size());
   pmin.resize(n);
   argmin.resize(n);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     double best = particles.pressure[i];
     int where = static_cast<int>(i);
@@ -59,7 +59,7 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
   acceleration.assign(n, Vec3::Zero());
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     const Vec3& xi = particles.position[i];

@@ -44,6 +44,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
       models_(make_models(spec.solver, spec.l0, spec.dimension)),
       probes_(spec.probes, particles_) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
+  use_default_loop_schedule();
   const int d = spec_.dimension;
   const double l0 = spec_.l0;
   const auto& radii = spec_.solver.radii;
@@ -156,7 +157,7 @@ void Simulation::compute_number_density() {
   const long n = static_cast<long>(particles_.size());
   const double re = scales_.number_density.re;
   const PairWeights weight = neighbours_.weights(*models_.kernel, re);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     double sum = 0.0;
     for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {

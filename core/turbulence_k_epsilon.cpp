@@ -22,7 +22,7 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
   const double factor = 2.0 * particles.dimension / (scale.lambda * scale.n0);
   out.assign(n, 0.0);
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     double sum = 0.0;

@@ -10,7 +10,7 @@ void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSear
                                  const OperatorScale& scale, WeightOf weight_of, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
   laplacian.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     Vec3 sum = Vec3::Zero();

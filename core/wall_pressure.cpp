@@ -10,7 +10,7 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
   extrapolated_.assign(n, 0.0);
   const PairWeights weight = neighbours.weights(kernel, scale.re);
   // Two passes: every wall value is made from the fluid's pressure alone, none from another wall's.
-#pragma omp parallel for schedule(dynamic, kNeighbourLoopChunk)
+#pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
     if (particles.type[i] != ParticleType::wall) continue;
     double weights = 0.0, sum = 0.0;
