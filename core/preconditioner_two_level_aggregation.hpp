@@ -9,11 +9,9 @@
 // Jacobi-preconditioned CG needs O(1/l0) iterations to carry across the fluid: with aggregates of
 // a fixed number of particles the iteration count stays flat as l0 shrinks. The backward sweep is
 // the transpose of the forward one and the coarse solve is exact, so the preconditioner is
-// symmetric positive definite, as CG requires. A_c is factorised by Eigen's SimplicialLDLT in the
-// aggregates' own nested-dissection order (cell_aggregation.hpp): on the dam break's coarse
-// systems (582, 2269, 8979 unknowns at l0 0.012, 0.006, 0.003) 0.21, 1.6, 9.7 ms a step, against
-// 0.60, 2.7, 17 ms with Eigen's AMD ordering (its analysis took 60 % of that) and 6.7, 20, 82 ms
-// for CHOLMOD's supernodal LLT.
+// symmetric positive definite, as CG requires. A_c is factorised by Eigen's SimplicialLDLT (AMD):
+// on the dam break's coarse systems (581, 2275, 8994 unknowns at l0 0.012, 0.006, 0.003) it took
+// 0.4, 2.3, 28 ms against 6.7, 20, 82 ms for CHOLMOD's supernodal LLT.
 //
 // On T OpenMP threads the sweeps are hybrid Gauss-Seidel (block Gauss-Seidel / block Jacobi, as in
 // hypre's and Trilinos' threaded smoothers): thread t sweeps its own contiguous block of rows (about
@@ -106,9 +104,7 @@ class TwoLevelAggregationPreconditioner {
   std::vector<int> diagonal_;  // index of a_ii in row i (columns sorted, as Eigen keeps them)
   Eigen::VectorXd inverse_diagonal_;
   Eigen::SparseMatrix<double> coarse_;
-  // Natural ordering: the aggregates come numbered in a fill-reducing order (cell_aggregation.hpp);
-  // Upper on the column-major, full symmetric coarse_ lets Eigen factorise it without a copy.
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> coarse_solver_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> coarse_solver_;
   Eigen::ComputationInfo info_ = Eigen::Success;
   mutable Eigen::VectorXd coarse_residual_;  // scratch of apply()
   mutable std::vector<std::vector<double>> coarse_shares_;  // each thread's part of R r

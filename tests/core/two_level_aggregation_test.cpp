@@ -132,38 +132,6 @@ TEST(TwoLevelAggregation, cells_group_the_unknowns_by_place) {
   }
 }
 
-// The aggregates' nested-dissection numbering (cell_aggregation.hpp) is the coarse factor's
-// elimination order, with no fill-reducing ordering after it: the factor of A_c in that order holds
-// at most 20 % more entries than with Eigen's AMD (nested dissection and minimum degree are both
-// n log n on a grid), and far fewer than in the numbering by rows (a band as wide as the lattice).
-TEST(TwoLevelAggregation, aggregates_come_in_an_order_of_little_fill) {
-  const PoissonLattice system(192);  // 64 x 64 aggregates
-  const long n = system.rhs.size();
-  const auto coarse_factor_entries = [&](const mps::Aggregation& aggregation, auto ordering) {
-    Eigen::SparseMatrix<double> r(aggregation.count, n);
-    std::vector<Eigen::Triplet<double>> ones;
-    for (long i = 0; i < n; ++i) ones.emplace_back(aggregation.of_row[i], i, 1.0);
-    r.setFromTriplets(ones.begin(), ones.end());
-    const Eigen::SparseMatrix<double> coarse = r * Eigen::SparseMatrix<double>(system.matrix) * r.transpose();
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, decltype(ordering)> factor(coarse);
-    EXPECT_EQ(factor.info(), Eigen::Success);
-    return static_cast<double>(factor.matrixL().nestedExpression().nonZeros());
-  };
-  const mps::Aggregation dissected = mps::aggregate_by_cells(system.position, system.particle_of_row, kCoarseCell * system.l0);
-  mps::Aggregation by_rows = dissected;  // renumbered in order of first row
-  std::vector<int> renumber(dissected.count, -1);
-  int next = 0;
-  for (int& c : by_rows.of_row) {
-    if (renumber[c] < 0) renumber[c] = next++;
-    c = renumber[c];
-  }
-  const double nested = coarse_factor_entries(dissected, Eigen::NaturalOrdering<int>());
-  const double amd = coarse_factor_entries(dissected, Eigen::AMDOrdering<int>());
-  const double banded = coarse_factor_entries(by_rows, Eigen::NaturalOrdering<int>());
-  EXPECT_LE(nested, 1.2 * amd) << "AMD " << amd;
-  EXPECT_LT(nested, 0.5 * banded) << "by rows " << banded;
-}
-
 TEST(TwoLevelAggregation, iterations_do_not_grow_with_resolution) {
   // 48 and 96 particles across: 4x the unknowns. Jacobi-preconditioned CG needs about twice the
   // iterations on the finer one (its count grows with the particles across); that ratio is checked
