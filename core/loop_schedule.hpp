@@ -5,11 +5,10 @@
 //
 // Static keeps each particle on the same thread from loop to loop, so that the fields a thread
 // writes in one loop are in its own core's cache when it reads them in the next: on this 2-core
-// machine 3.5 % more particle-steps a second than dynamic chunks of 256 (paper-divergence dam break
-// at l0 0.006, two threads: 9.34-9.56e5 against 9.07-9.23e5, three runs each, alternating). On a
-// host whose cores run at unequal speeds the faster thread waits at the end of each loop; there
-// OMP_SCHEDULE=dynamic,256 lets the threads take chunks as they finish (measured at another time:
-// one thread's loops took 40-80 % more samples than the other's, and the dynamic chunks gained).
+// machine 3.5 % more particle-steps a second than dynamic chunks of 256 on two threads (README,
+// "Speed, time step and blow-ups", with the command). On a host whose cores run at unequal speeds
+// the faster thread waits at the end of each loop; there OMP_SCHEDULE=dynamic,256 lets the threads
+// take chunks as they finish (the README's 2026-12-15 measurements).
 // Each particle's result is computed the same way whichever thread takes it, so these loops'
 // results do not depend on the schedule.
 #pragma once

@@ -16,13 +16,13 @@ constexpr std::size_t kMinimumThreshold = std::size_t{128} << 10;
 constexpr std::size_t kMaximumThreshold = std::size_t{32} << 20;
 }  // namespace
 
-bool keep_step_arrays_on_the_heap(std::size_t particles) {
+void keep_step_arrays_on_the_heap(std::size_t particles) {
 #ifdef __GLIBC__
   const std::size_t threshold =
       std::clamp(kThresholdBytesPerParticle * particles, kMinimumThreshold, kMaximumThreshold);
-  return mallopt(M_MMAP_THRESHOLD, static_cast<int>(threshold)) == 1 && mallopt(M_TRIM_THRESHOLD, INT_MAX) == 1;
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(threshold));
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
 #else
   (void)particles;
-  return false;
 #endif
 }

@@ -4,19 +4,16 @@
 // binning, the conjugate gradient's vectors, the preconditioner's diagonal and coarse factor). By
 // default glibc maps arrays above a threshold that it raises as such arrays are freed (up to
 // 32 MB) and gives the top of its heap back once 2x that is free: every step then faulted the
-// same arrays' pages in anew: 49,000 page faults in the 143 steps of the dam break at l0 0.006
-// (about 9 us each on this virtual machine; the two threads of a run fault in one address space).
-// With the policy below 15,000, of which 3,000 are the program's start.
+// same arrays' pages in anew (21,000 to 49,000 page faults in the 143 steps of the dam break at l0
+// 0.006; 15,000 with the policy below, 3,000 of them the program's start: README, "Speed, time
+// step and blow-ups", gives the command).
 //
 // keep_step_arrays_on_the_heap(n) fixes the threshold at 32 bytes a particle and never trims the
 // heap: the step's short-lived arrays stay on the heap and reuse the pages of the step before,
 // while the arrays of 100 bytes a particle and more (neighbour pairs, their weights, the pressure
-// matrix), which grow as the flow changes, are mapped and unmapped whole, leaving no holes.
-// Measured on the paper-divergence dam break: the same peak memory (within 10 B a particle), 5-10 %
-// more particle-steps per second on one thread, 7-10 % on two (README, "Speed, time step and
-// blow-ups").
+// matrix), which grow as the flow changes, are mapped and unmapped whole, leaving no holes, so
+// the peak memory stays where it was. Where the C library is not glibc it does nothing.
 #pragma once
 #include <cstddef>
 
-// Returns false where the C library has no such settings (not glibc): malloc stays as it was.
-bool keep_step_arrays_on_the_heap(std::size_t particles);
+void keep_step_arrays_on_the_heap(std::size_t particles);
