@@ -187,8 +187,7 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
                         partial_row_product(values_, inner_, x, diagonal_[i] + 1, outer_[i + 1]);
   }
 #pragma omp barrier
-#pragma omp single
-  {
+  if (t == 0) {  // the thread that factorised A_c (setup runs outside the team, on its thread 0)
     for (int c = 0; c < aggregation_.count; ++c) {
       double sum = coarse_shares_[0][c];
       for (int u = 1; u < threads; ++u) sum += coarse_shares_[u][c];
@@ -196,6 +195,7 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
     }
     coarse_correction_ = coarse_solver_.solve(coarse_residual_);
   }
+#pragma omp barrier
   const double* correction = coarse_correction_.data();
   for (int i = begin; i < end; ++i) x[i] += correction[of_row[i]];
   // Backward sweep: the transpose of the forward one, which keeps the cycle symmetric; the other

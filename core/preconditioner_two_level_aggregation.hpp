@@ -24,7 +24,9 @@
 // one thread the block is every row: the sweeps, and every result, are those of plain Gauss-Seidel
 // (a multicolour ordering would make the result independent of T, but change it on one thread too);
 // on T threads the preconditioner, and so the last bits of the solution (about 1e-11 of the dam
-// break's pressures), depend on T. The factorisation and the coarse solve run on one thread.
+// break's pressures), depend on T. The factorisation and the coarse solve run on one thread, the
+// same one: thread 0, which factorised A_c and whose cache holds the factor (with the solve taken by
+// whichever thread came first, it cost 1.3 times its one-thread time: tests/benchmarks/thread_waits.py).
 //
 // Used as Eigen's preconditioner type: set_aggregates(), then ConjugateGradient::compute(A) calls
 // compute(A), which keeps a view of A (A must outlive the solve) and factorises A_c. The catalogue's
