@@ -129,10 +129,11 @@ if len(threads) == 2:
             k = bisect.bisect_left(times, sample[0])
             near = [j for j in (k - 1, k) if 0 <= j < len(times) and abs(times[j] - sample[0]) <= period]
             if near and waiting(by_thread[other][min(near, key=lambda j: abs(times[j] - sample[0]))]):
-                busy_while_other_waits[sample[2]] += 1
+                busy_while_other_waits[(threads.index(me), sample[2])] += 1
 paired = sum(busy_while_other_waits.values())
-table(f"While one thread waits, the other runs ({paired} samples; share of them)",
-      [f"{n / paired:6.1%}  {short(f)}" for f, n in busy_while_other_waits.most_common(args.top)] if paired else [])
+table(f"While one thread waits, the other runs ({paired} samples; share of them, the busy thread)",
+      [f"{n / paired:6.1%}  thread {t}  {short(f)}" for (t, f), n in busy_while_other_waits.most_common(args.top)]
+      if paired else [])
 print(f"\nwaits / work on two threads: {waits} / {total_work2} = {waits / total_work2:.3f}")
 rate1, rate2 = summary1["particle_steps_per_second"], summary2["particle_steps_per_second"]
 print(f"solver's particle-steps/s: {rate1:.4g} on one thread, {rate2:.4g} on two ({rate2 / rate1:.2f}x)")
