@@ -37,8 +37,12 @@ args = parser.parse_args()
 if shutil.which("perf") is None:
     print("thread_waits: perf: not found; it needs linux-perf (apt-get install linux-perf)", file=sys.stderr)
     sys.exit(2)
+if not os.access(args.mps, os.X_OK):
+    print(f"thread_waits: --mps: {args.mps} is not an executable (build first: scripts/build.sh)", file=sys.stderr)
+    sys.exit(2)
 
 DT_PER_L0 = 0.0014 / 0.012  # the presets' dt at l0 0.012 m, scaled with l0 (solver_benchmark.py)
+CASE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "dam_break_2d", "case.json")
 
 
 def record(threads, work):
@@ -46,11 +50,16 @@ def record(threads, work):
     out, data = os.path.join(work, f"out{threads}"), os.path.join(work, f"perf{threads}.data")
     dt = DT_PER_L0 * args.l0
     command = ["perf", "record", "-q", "-e", "cpu-clock", "-F", str(args.frequency), "-o", data, "--", args.mps,
-               "run", "cases/dam_break_2d/case.json", "--out", out, "--quiet", "--preset", args.preset,
+               "run", CASE, "--out", out, "--quiet", "--preset", args.preset,
                "--set", f"l0={args.l0}", "--set", f"time.dt={dt}", "--set", f"time.end={args.end}",
                "--set", f"time.output_interval={args.end}"]
-    subprocess.run(command, env=dict(os.environ, OMP_NUM_THREADS=str(threads)), check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    run = subprocess.run(command, env=dict(os.environ, OMP_NUM_THREADS=str(threads)), stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True)
+    if run.returncode != 0:
+        last = (run.stderr.strip().splitlines() or ["no message"])[-1]
+        print(f"thread_waits: perf record of the {threads}-thread run failed (exit {run.returncode}): {last}",
+              file=sys.stderr)
+        sys.exit(2)
     script = subprocess.run(["perf", "script", "-i", data, "--comm", "mps", "-F", "tid,time,ip,sym,dso"],
                             capture_output=True, text=True, check=True).stdout
     samples = []
