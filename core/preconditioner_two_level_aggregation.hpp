@@ -25,8 +25,9 @@
 // (a multicolour ordering would make the result independent of T, but change it on one thread too);
 // on T threads the preconditioner, and so the last bits of the solution (about 1e-11 of the dam
 // break's pressures), depend on T. The factorisation and the coarse solve run on one thread, the
-// same one: thread 0, which factorised A_c and whose cache holds the factor (with the solve taken by
-// whichever thread came first, it cost 1.3 times its one-thread time: tests/benchmarks/thread_waits.py).
+// same one: thread 0, which factorised A_c and whose cache holds the factor (taken by whichever thread
+// came first, as in e38d293, the solve cost 1.3 times its one-thread time on two threads, now about 1.0:
+// tests/benchmarks/thread_waits.py on the two builds).
 //
 // Used as Eigen's preconditioner type: set_aggregates(), then ConjugateGradient::compute(A) calls
 // compute(A), which keeps a view of A (A must outlive the solve) and factorises A_c. The catalogue's

@@ -9,8 +9,8 @@ prints, from the samples:
   the parallel loops), the two threads' samples paired by time.
 When the work splits without loss (ratios near 1), the waits are what stands between the two-thread
 speedup and 2. A thread that waits long enough sleeps (libgomp's spin count), and a sleeping thread
-is not sampled: the waits are a lower bound. Not a test: it asserts nothing; the samples include the run's start and
-output (the last two lines of the summary give the solver's own particle-steps per second).
+is not sampled: the waits are a lower bound. Not a test: it asserts nothing; the samples include the
+run's start and output (the last line gives the solver's own particle-steps per second).
 
 usage: /usr/bin/python3 tests/benchmarks/thread_waits.py [--mps build/bin/mps] [--l0 0.006] [--end 0.1]
        [--preset paper-divergence] [--frequency 2000] [--top 20]
@@ -113,6 +113,7 @@ with tempfile.TemporaryDirectory() as work:
     one, summary1 = record(1, work)
     two, summary2 = record(2, work)
 
+# Thread ids in order: the lowest is the process's first thread, OpenMP's thread 0.
 threads = sorted({s[1] for s in two})
 by_thread = {t: [s for s in two if s[1] == t] for t in threads}
 work1 = collections.Counter(s[2] for s in one if not waiting(s))
