@@ -9,6 +9,7 @@ add_library(mps_core
   binary_record.cpp
   case_reader.cpp
   cell_aggregation.cpp
+  coarse_solver_by_domains.cpp
   catalogue.cpp
   checkpoint.cpp
   collision_model.cpp

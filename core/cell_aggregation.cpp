@@ -28,7 +28,10 @@ Aggregation aggregate_by_cells(const std::vector<Vec3>& position, const std::vec
       const long c = std::min(cells[a] - 1, static_cast<long>((x[a] - low[a]) / cell_size));
       index = index * cells[a] + c;
     }
-    if (number[index] < 0) number[index] = result.count++;
+    if (number[index] < 0) {
+      number[index] = result.count++;
+      result.point.push_back(x);
+    }
     result.of_row[r] = number[index];
   }
   return result;

@@ -11,6 +11,7 @@ namespace mps {
 struct Aggregation {
   std::vector<int> of_row;  // aggregate of each unknown, 0 .. count - 1, numbered in order of first row
   int count = 0;
+  std::vector<Vec3> point;  // of each aggregate: the particle of its first unknown
 };
 
 // Row r's unknown belongs to the particle at position[particle_of_row[r]]. Every aggregate gets

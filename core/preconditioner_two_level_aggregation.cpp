@@ -49,9 +49,8 @@ void TwoLevelAggregationPreconditioner::setup(int rows, const int* outer, const 
     return;
   }
   build_coarse_matrix();
-  coarse_solver_.compute(coarse_);
-  info_ = coarse_solver_.info();
-  coarse_residual_.resize(aggregation_.count);
+  const bool positive = coarse_solver_.factorize(coarse_, aggregation_.point, omp_get_max_threads());
+  info_ = positive ? Eigen::Success : Eigen::NumericalIssue;
   coarse_correction_.resize(aggregation_.count);
 }
 
@@ -187,14 +186,7 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
                         partial_row_product(values_, inner_, x, diagonal_[i] + 1, outer_[i + 1]);
   }
 #pragma omp barrier
-  if (t == 0) {  // the thread that factorised A_c (setup runs outside the team, on its thread 0)
-    for (int c = 0; c < aggregation_.count; ++c) {
-      double sum = coarse_shares_[0][c];
-      for (int u = 1; u < threads; ++u) sum += coarse_shares_[u][c];
-      coarse_residual_[c] = sum;
-    }
-    coarse_correction_ = coarse_solver_.solve(coarse_residual_);
-  }
+  coarse_solver_.solve_in_team(coarse_shares_, coarse_correction_);
 #pragma omp barrier
   const double* correction = coarse_correction_.data();
   for (int i = begin; i < end; ++i) x[i] += correction[of_row[i]];

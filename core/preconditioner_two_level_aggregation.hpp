@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "cell_aggregation.hpp"
+#include "coarse_solver_by_domains.hpp"
 
 namespace mps {
 
@@ -107,9 +108,8 @@ class TwoLevelAggregationPreconditioner {
   std::vector<int> diagonal_;  // index of a_ii in row i (columns sorted, as Eigen keeps them)
   Eigen::VectorXd inverse_diagonal_;
   Eigen::SparseMatrix<double> coarse_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> coarse_solver_;
+  CoarseSolverByDomains coarse_solver_;
   Eigen::ComputationInfo info_ = Eigen::Success;
-  mutable Eigen::VectorXd coarse_residual_;  // scratch of apply()
   mutable std::vector<std::vector<double>> coarse_shares_;  // each thread's part of R r
   mutable Eigen::VectorXd coarse_correction_;
   mutable Eigen::VectorXd before_sweep_;  // z after the forward sweep, read across blocks

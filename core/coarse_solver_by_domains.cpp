@@ -1,0 +1,205 @@
+#include "coarse_solver_by_domains.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace mps {
+
+namespace {
+// The slab of each unknown: T slabs of about n / T unknowns each across the axis of the longest
+// extent of the points (the cut across it is the shortest).
+std::vector<int> slabs(const std::vector<Vec3>& point, int domains) {
+  const int n = static_cast<int>(point.size());
+  std::vector<int> slab(n, 0);
+  if (domains < 2 || n == 0) return slab;
+  Vec3 low = point[0], high = point[0];
+  for (const Vec3& p : point) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  Eigen::Index axis = 0;
+  (high - low).maxCoeff(&axis);
+  std::vector<double> key(n);
+  for (int c = 0; c < n; ++c) key[c] = point[c][axis];
+  std::vector<double> sorted = key;
+  std::vector<double> bound(domains - 1);
+  for (int t = 1; t < domains; ++t) {
+    const auto nth = sorted.begin() + static_cast<long>(n) * t / domains;
+    std::nth_element(sorted.begin(), nth, sorted.end());
+    bound[t - 1] = *nth;
+  }
+  for (int c = 0; c < n; ++c) slab[c] = static_cast<int>(std::upper_bound(bound.begin(), bound.end(), key[c]) - bound.begin());
+  return slab;
+}
+}  // namespace
+
+void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains) {
+  const int n = static_cast<int>(a.rows());
+  std::vector<int> slab = slabs(point, domains);
+  separator_.clear();
+  for (int c = 0; c < n; ++c) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
+      if (slab[it.row()] < slab[c]) {
+        separator_.push_back(c);
+        break;
+      }
+    }
+  }
+  if (static_cast<double>(separator_.size()) > 2.0 * std::sqrt(static_cast<double>(n))) {
+    separator_.clear();
+    std::fill(slab.begin(), slab.end(), 0);
+    domains = 1;
+  }
+  if (domain_count() != std::max(1, domains)) domains_ = std::vector<Domain>(std::max(1, domains));  // no moves: a factor is not movable
+  for (Domain& domain : domains_) domain.order.clear();
+  std::vector<char> in_separator(n, 0);
+  for (const int c : separator_) in_separator[c] = 1;
+  for (int c = 0; c < n; ++c) {
+    if (!in_separator[c]) domains_[slab[c]].order.push_back(c);
+  }
+  for (Domain& domain : domains_) domain.size = static_cast<int>(domain.order.size());
+}
+
+namespace {
+// A(order, order) in the new numbering local[order[k]] = k (local[c] < 0: c left out), rows sorted in
+// each column; only the upper triangle where `upper` (SimplicialLDLT<Upper> reads it without a copy).
+Eigen::SparseMatrix<double> submatrix(const Eigen::SparseMatrix<double>& a, const std::vector<int>& order,
+                                      int size, const std::vector<int>& local, bool upper) {
+  Eigen::SparseMatrix<double> b(size, size);
+  std::vector<std::pair<int, double>> column;
+  std::vector<int> inner;
+  std::vector<double> values;
+  b.outerIndexPtr()[0] = 0;
+  for (int k = 0; k < size; ++k) {
+    column.clear();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, order[k]); it; ++it) {
+      const int row = local[it.row()];
+      if (row >= 0 && row < size && (!upper || row <= k)) column.emplace_back(row, it.value());
+    }
+    std::sort(column.begin(), column.end());
+    for (const auto& [row, value] : column) {
+      inner.push_back(row);
+      values.push_back(value);
+    }
+    b.outerIndexPtr()[k + 1] = static_cast<int>(inner.size());
+  }
+  b.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(inner.begin(), inner.end(), b.innerIndexPtr());
+  std::copy(values.begin(), values.end(), b.valuePtr());
+  return b;
+}
+}  // namespace
+
+// local: -1 for every unknown on entry and on return (the caller's scratch, one per thread).
+bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& a, Domain& domain,
+                                             std::vector<int>& local) const {
+  const int size = domain.size, s = separator_size(), m = size + s;
+  // D_t in AMD order (of A_tt; of A itself when the domain is all of it).
+  if (size > 0) {
+    for (int k = 0; k < size; ++k) local[domain.order[k]] = k;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    if (size == a.rows()) {
+      Eigen::AMDOrdering<int>()(a, inverse);
+    } else {
+      Eigen::AMDOrdering<int>()(submatrix(a, domain.order, size, local, false), inverse);
+    }
+    const std::vector<int> members = domain.order;
+    for (int k = 0; k < size; ++k) domain.order[k] = members[inverse.indices()[k]];
+  }
+  domain.order.resize(size);
+  domain.order.insert(domain.order.end(), separator_.begin(), separator_.end());
+  for (int k = 0; k < m; ++k) local[domain.order[k]] = k;
+  domain.factor.compute(submatrix(a, domain.order, m, local, true));
+  for (const int c : domain.order) local[c] = -1;
+  if (domain.factor.info() != Eigen::Success) return false;
+  // L_St (the separator's rows of L in D_t's columns, the last entries of each column: rows are in
+  // increasing order) and L_St D_t L_St^T, column by column.
+  const Eigen::SparseMatrix<double>& l = domain.factor.matrixL().nestedExpression();
+  const Eigen::VectorXd& pivot = domain.factor.vectorD();
+  domain.separator_rows.resize(s, size);
+  domain.separator_rows.reserve(Eigen::VectorXi::Constant(size, s));
+  domain.schur_part = Eigen::MatrixXd::Zero(s, s);
+  for (int j = 0; j < size; ++j) {
+    const int last = l.outerIndexPtr()[j + 1];
+    int first = last;
+    while (first > l.outerIndexPtr()[j] && l.innerIndexPtr()[first - 1] >= size) --first;
+    for (int e = first; e < last; ++e) {
+      const int row = l.innerIndexPtr()[e] - size;
+      domain.separator_rows.insert(row, j) = l.valuePtr()[e];
+      for (int f = first; f < last; ++f) {
+        domain.schur_part(row, l.innerIndexPtr()[f] - size) += pivot[j] * l.valuePtr()[e] * l.valuePtr()[f];
+      }
+    }
+  }
+  domain.separator_rows.makeCompressed();
+  domain.inverse_pivot = pivot.head(size).cwiseInverse();
+  domain.work.resize(m);
+  domain.separator_sum.resize(s);
+  return true;
+}
+
+bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point,
+                                      int domains) {
+  cut(a, point, domains);
+  const int count = domain_count();
+  bool positive = true;
+#pragma omp parallel num_threads(count) reduction(&& : positive)
+  {
+    std::vector<int> local(static_cast<std::size_t>(a.rows()), -1);
+    for (int d = omp_get_thread_num(); d < count; d += omp_get_num_threads()) {
+      positive = factorize_domain(a, domains_[d], local) && positive;
+    }
+  }
+  const int s = separator_size();
+  separator_solution_.resize(s);
+  if (!positive || s == 0) return positive;
+  // S = A_SS - sum_t L_St D_t L_St^T.
+  std::vector<int> position(static_cast<std::size_t>(a.rows()), -1);
+  for (int i = 0; i < s; ++i) position[separator_[i]] = i;
+  Eigen::MatrixXd schur = Eigen::MatrixXd::Zero(s, s);
+  for (int i = 0; i < s; ++i) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, separator_[i]); it; ++it) {
+      if (position[it.row()] >= 0) schur(position[it.row()], i) = it.value();
+    }
+  }
+  for (const Domain& domain : domains_) schur -= domain.schur_part;
+  schur_.compute(schur);
+  return schur_.info() == Eigen::Success;
+}
+
+void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x) const {
+  const int threads = omp_get_num_threads(), t = omp_get_thread_num(), count = domain_count();
+  const auto b = [&](int c) {
+    double sum = shares[0][c];
+    for (int u = 1; u < threads; ++u) sum += shares[u][c];
+    return sum;
+  };
+  for (int d = t; d < count; d += threads) {  // u_t = L_t^-1 b_t, and L_St u_t
+    const Domain& domain = domains_[d];
+    for (int k = 0; k < domain.size; ++k) domain.work[k] = b(domain.order[k]);
+    domain.work.tail(separator_size()).setZero();
+    domain.factor.matrixL().solveInPlace(domain.work);
+    domain.separator_sum = domain.separator_rows * domain.work.head(domain.size);
+  }
+#pragma omp barrier
+  if (t == 0 && separator_size() > 0) {  // x_S = S^-1 (b_S - sum_t L_St u_t)
+    for (int i = 0; i < separator_size(); ++i) separator_solution_[i] = b(separator_[i]);
+    for (const Domain& domain : domains_) separator_solution_ -= domain.separator_sum;
+    separator_solution_ = schur_.solve(separator_solution_);
+    for (int i = 0; i < separator_size(); ++i) x[separator_[i]] = separator_solution_[i];
+  }
+#pragma omp barrier
+  for (int d = t; d < count; d += threads) {  // x_t = L_t^-T (D_t^-1 u_t - L_St^T x_S)
+    const Domain& domain = domains_[d];
+    domain.work.head(domain.size) = domain.work.head(domain.size).cwiseProduct(domain.inverse_pivot) -
+                                    domain.separator_rows.transpose() * separator_solution_;
+    domain.work.tail(separator_size()).setZero();
+    domain.factor.matrixU().solveInPlace(domain.work);
+    for (int k = 0; k < domain.size; ++k) x[domain.order[k]] = domain.work[k];
+  }
+}
+
+}  // namespace mps
