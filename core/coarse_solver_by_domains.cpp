@@ -112,30 +112,19 @@ bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& 
   domain.order.resize(size);
   domain.order.insert(domain.order.end(), separator_.begin(), separator_.end());
   for (int k = 0; k < m; ++k) local[domain.order[k]] = k;
-  domain.factor.compute(submatrix(a, domain.order, m, local, true));
+  const Eigen::SparseMatrix<double> b = submatrix(a, domain.order, m, local, true);
+  domain.factor.analyzePattern(b);
+  domain.factor.factorize(b);  // reads b's upper triangle in place (compute() would copy it)
   for (const int c : domain.order) local[c] = -1;
-  if (domain.factor.info() != Eigen::Success) return false;
-  // L_St (the separator's rows of L in D_t's columns, the last entries of each column: rows are in
-  // increasing order) and L_St D_t L_St^T, column by column.
+  // A positive definite B_t has positive pivots only (SimplicialLDLT itself stops at a zero one).
+  if (domain.factor.info() != Eigen::Success || !(domain.factor.vectorD().array() > 0.0).all()) return false;
+  // L_SS: the last s columns of L, a dense lower triangle.
   const Eigen::SparseMatrix<double>& l = domain.factor.matrixL().nestedExpression();
-  const Eigen::VectorXd& pivot = domain.factor.vectorD();
-  domain.separator_rows.resize(s, size);
-  domain.separator_rows.reserve(Eigen::VectorXi::Constant(size, s));
-  domain.schur_part = Eigen::MatrixXd::Zero(s, s);
-  for (int j = 0; j < size; ++j) {
-    const int last = l.outerIndexPtr()[j + 1];
-    int first = last;
-    while (first > l.outerIndexPtr()[j] && l.innerIndexPtr()[first - 1] >= size) --first;
-    for (int e = first; e < last; ++e) {
-      const int row = l.innerIndexPtr()[e] - size;
-      domain.separator_rows.insert(row, j) = l.valuePtr()[e];
-      for (int f = first; f < last; ++f) {
-        domain.schur_part(row, l.innerIndexPtr()[f] - size) += pivot[j] * l.valuePtr()[e] * l.valuePtr()[f];
-      }
-    }
+  domain.separator_factor = Eigen::MatrixXd::Identity(s, s);
+  for (int j = size; j < m; ++j) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it) domain.separator_factor(it.row() - size, j - size) = it.value();
   }
-  domain.separator_rows.makeCompressed();
-  domain.inverse_pivot = pivot.head(size).cwiseInverse();
+  domain.inverse_pivot = domain.factor.vectorD().head(size).cwiseInverse();
   domain.work.resize(m);
   domain.separator_sum.resize(s);
   return true;
@@ -165,7 +154,13 @@ bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, cons
       if (position[it.row()] >= 0) schur(position[it.row()], i) = it.value();
     }
   }
-  for (const Domain& domain : domains_) schur -= domain.schur_part;
+  // Domain t's factor ends with L_SS D_SS L_SS^T = A_SS - L_St D_t L_St^T (the Schur complement of
+  // B_t's domain block): S = sum_t (A_SS - L_St D_t L_St^T) - (T - 1) A_SS.
+  schur *= 1.0 - count;
+  for (const Domain& domain : domains_) {
+    const Eigen::VectorXd pivot = domain.factor.vectorD().tail(s);
+    schur.noalias() += domain.separator_factor * pivot.asDiagonal() * domain.separator_factor.transpose();
+  }
   schur_.compute(schur);
   return schur_.info() == Eigen::Success;
 }
@@ -181,22 +176,23 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
     const Domain& domain = domains_[d];
     for (int k = 0; k < domain.size; ++k) domain.work[k] = b(domain.order[k]);
     domain.work.tail(separator_size()).setZero();
-    domain.factor.matrixL().solveInPlace(domain.work);
-    domain.separator_sum = domain.separator_rows * domain.work.head(domain.size);
+    domain.factor.matrixL().solveInPlace(domain.work);  // its separator part is v = -L_SS^-1 L_St u_t
+    domain.separator_sum.noalias() = domain.separator_factor.triangularView<Eigen::Lower>() * domain.work.tail(separator_size());
   }
 #pragma omp barrier
   if (t == 0 && separator_size() > 0) {  // x_S = S^-1 (b_S - sum_t L_St u_t)
     for (int i = 0; i < separator_size(); ++i) separator_solution_[i] = b(separator_[i]);
-    for (const Domain& domain : domains_) separator_solution_ -= domain.separator_sum;
+    for (const Domain& domain : domains_) separator_solution_ += domain.separator_sum;  // - L_St u_t
     separator_solution_ = schur_.solve(separator_solution_);
     for (int i = 0; i < separator_size(); ++i) x[separator_[i]] = separator_solution_[i];
   }
 #pragma omp barrier
   for (int d = t; d < count; d += threads) {  // x_t = L_t^-T (D_t^-1 u_t - L_St^T x_S)
     const Domain& domain = domains_[d];
-    domain.work.head(domain.size) = domain.work.head(domain.size).cwiseProduct(domain.inverse_pivot) -
-                                    domain.separator_rows.transpose() * separator_solution_;
-    domain.work.tail(separator_size()).setZero();
+    // [D_t^-1 u_t; L_SS^T x_S] through L^-T: the separator part becomes x_S, the domain's x_t.
+    domain.work.head(domain.size) = domain.work.head(domain.size).cwiseProduct(domain.inverse_pivot);
+    domain.work.tail(separator_size()).noalias() =
+        domain.separator_factor.triangularView<Eigen::Lower>().transpose() * separator_solution_;
     domain.factor.matrixU().solveInPlace(domain.work);
     for (int k = 0; k < domain.size; ++k) x[domain.order[k]] = domain.work[k];
   }

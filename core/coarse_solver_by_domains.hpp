@@ -28,7 +28,7 @@ class CoarseSolverByDomains {
  public:
   // Cuts the unknowns (point[c]: where unknown c lies) into `domains` slabs and factorises, the
   // domains in a parallel region of their own. A: symmetric, both triangles stored. False where A
-  // is not positive definite (a zero pivot).
+  // is not positive definite (a pivot that is not positive).
   bool factorize(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains);
   // x = A^-1 b, b the sum of `shares` (one vector per thread of the team), by every thread of the
   // enclosing team (any size: domain d goes to thread d mod T); x is whole when all threads return.
@@ -42,9 +42,8 @@ class CoarseSolverByDomains {
     std::vector<int> order;  // the unknowns in elimination order: D_t (AMD), then S
     int size = 0;            // |D_t|
     Factor factor;
-    Eigen::SparseMatrix<double> separator_rows;                    // L_St
+    Eigen::MatrixXd separator_factor;                              // L_SS (unit lower)
     Eigen::VectorXd inverse_pivot;                                 // D_t^-1
-    Eigen::MatrixXd schur_part;                                    // L_St D_t L_St^T
     mutable Eigen::VectorXd work;                                  // u_t, then x_t, in factor order
     mutable Eigen::VectorXd separator_sum;                         // L_St u_t
   };

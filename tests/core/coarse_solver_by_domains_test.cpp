@@ -1,0 +1,121 @@
+// The coarse solve by domains (coarse_solver_by_domains.hpp) is an exact solve: on a grid operator
+// like the two-level preconditioner's coarse systems (9-point couplings, a positive diagonal shift
+// for the Dirichlet rows), cut into 1, 2 or 3 domains and solved by a team of 1 or 2 threads, it
+// gives Eigen's LDLT solution to rounding; the cut goes across the grid's long side (a separator of
+// one column of points), a cut whose separator would be larger than 2 sqrt(n) (a 3D block) falls
+// back to one domain, and a matrix that is not positive definite is refused.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <Eigen/SparseCholesky>
+#include <random>
+#include <vector>
+
+#include "coarse_solver_by_domains.hpp"
+
+namespace {
+
+struct GridSystem {
+  Eigen::SparseMatrix<double> matrix;
+  std::vector<mps::Vec3> point;
+};
+
+// -1 to each of the (up to) 3^d - 1 neighbours on a grid of spacing 1, the diagonal their count
+// plus `shift`: symmetric, positive definite for shift > 0.
+GridSystem grid(int nx, int ny, int nz, double shift) {
+  GridSystem g;
+  const auto index = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int k = 0; k < nz; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        g.point.emplace_back(i, j, k);
+        int neighbours = 0;
+        for (int dk = -1; dk <= 1; ++dk) {
+          for (int dj = -1; dj <= 1; ++dj) {
+            for (int di = -1; di <= 1; ++di) {
+              const int a = i + di, b = j + dj, c = k + dk;
+              if ((di == 0 && dj == 0 && dk == 0) || a < 0 || b < 0 || c < 0 || a >= nx || b >= ny || c >= nz) continue;
+              entries.emplace_back(index(i, j, k), index(a, b, c), -1.0);
+              ++neighbours;
+            }
+          }
+        }
+        entries.emplace_back(index(i, j, k), index(i, j, k), neighbours + shift);
+      }
+    }
+  }
+  const int n = nx * ny * nz;
+  g.matrix.resize(n, n);
+  g.matrix.setFromTriplets(entries.begin(), entries.end());
+  return g;
+}
+
+// x from solve_in_team on `threads` threads, b handed in as one share per thread (b - c, c, ...).
+Eigen::VectorXd solve(const mps::CoarseSolverByDomains& solver, const Eigen::VectorXd& b, int threads) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<std::vector<double>> shares(threads, std::vector<double>(b.size(), 0.0));
+  for (long c = 0; c < b.size(); ++c) {
+    double rest = b[c];
+    for (int t = 1; t < threads; ++t) rest -= (shares[t][c] = uniform(random));
+    shares[0][c] = rest;
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(b.size(), 1e300);  // every entry must be written
+#pragma omp parallel num_threads(threads)
+  solver.solve_in_team(shares, x);
+  return x;
+}
+
+double relative_error(const GridSystem& g, const mps::CoarseSolverByDomains& solver, int threads) {
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(g.matrix.rows(), -1.0, 2.0);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> direct(g.matrix);
+  const Eigen::VectorXd expected = direct.solve(b);
+  return (solve(solver, b, threads) - expected).norm() / expected.norm();
+}
+
+TEST(CoarseSolverByDomains, one_domain_on_one_thread_is_the_direct_solve) {
+  const GridSystem g = grid(40, 20, 1, 0.05);
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 1));
+  EXPECT_EQ(solver.domain_count(), 1);
+  EXPECT_EQ(solver.separator_size(), 0);
+  EXPECT_LT(relative_error(g, solver, 1), 1e-12);
+}
+
+TEST(CoarseSolverByDomains, two_domains_cut_across_the_long_side_and_solve_exactly) {
+  const GridSystem g = grid(40, 20, 1, 0.05);
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 2));
+  EXPECT_EQ(solver.domain_count(), 2);
+  EXPECT_EQ(solver.separator_size(), 20);  // the column x = 20, coupled to x = 19
+  EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+  EXPECT_LT(relative_error(g, solver, 1), 1e-12);  // both domains on one thread
+}
+
+TEST(CoarseSolverByDomains, three_domains_on_a_team_of_two) {
+  const GridSystem g = grid(60, 20, 1, 0.05);
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 3));
+  EXPECT_EQ(solver.domain_count(), 3);
+  EXPECT_EQ(solver.separator_size(), 40);  // the columns x = 20 and x = 40
+  EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+}
+
+TEST(CoarseSolverByDomains, a_separator_larger_than_twice_the_root_of_n_falls_back_to_one_domain) {
+  const GridSystem g = grid(14, 12, 12, 0.05);  // a cut across x separates a 12 x 12 plane: 144 > 2 sqrt(2016)
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 2));
+  EXPECT_EQ(solver.domain_count(), 1);
+  EXPECT_EQ(solver.separator_size(), 0);
+  EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+}
+
+TEST(CoarseSolverByDomains, a_matrix_that_is_not_positive_definite_is_refused) {
+  GridSystem g = grid(40, 20, 1, 0.05);
+  g.matrix.coeffRef(5, 5) = 0.0;  // a zero pivot in the first domain
+  mps::CoarseSolverByDomains solver;
+  EXPECT_FALSE(solver.factorize(g.matrix, g.point, 2));
+}
+
+}  // namespace
