@@ -67,13 +67,10 @@ class NeighbourSearch {
   std::vector<std::size_t> begin_, end_;
   std::vector<std::size_t> region_;  // block t writes pairs region_[t] .. region_[t + 1] - 1
   std::vector<std::size_t> used_;    // pairs each region needed in the last fill
-  // The pairs and their weights, written in full by the fill on the threads (no zero fill first:
-  // a fresh block's pages are first touched there, in parallel); the room left at the end of each
-  // region is never read.
-  UninitialisedVector<int> index_;
+  std::vector<int> index_;
   const Kernel* kernel_ = nullptr;
   std::vector<double> weight_radius_;
-  std::vector<UninitialisedVector<double>> weight_;  // per cached radius, per pair
+  std::vector<std::vector<double>> weight_;  // per cached radius, per pair
 };
 
 // |x_j - x_i|: for a listed pair at the positions of the last build() or refresh(), sqrt of the

@@ -11,7 +11,9 @@
 // the transpose of the forward one and the coarse solve is exact, so the preconditioner is
 // symmetric positive definite, as CG requires. A_c is factorised by Eigen's SimplicialLDLT (AMD):
 // on the dam break's coarse systems (581, 2275, 8994 unknowns at l0 0.012, 0.006, 0.003) it took
-// 0.4, 2.3, 28 ms against 6.7, 20, 82 ms for CHOLMOD's supernodal LLT.
+// 0.4, 2.3, 28 ms against 6.7, 20, 82 ms for CHOLMOD's supernodal LLT. On T threads it is
+// factorised and solved by T domains and a separator (coarse_solver_by_domains.hpp), each thread
+// its own domain.
 //
 // On T OpenMP threads the sweeps are hybrid Gauss-Seidel (block Gauss-Seidel / block Jacobi, as in
 // hypre's and Trilinos' threaded smoothers): thread t sweeps its own contiguous block of rows (about
@@ -24,10 +26,11 @@
 // one thread the block is every row: the sweeps, and every result, are those of plain Gauss-Seidel
 // (a multicolour ordering would make the result independent of T, but change it on one thread too);
 // on T threads the preconditioner, and so the last bits of the solution (about 1e-11 of the dam
-// break's pressures), depend on T. The factorisation and the coarse solve run on one thread, the
-// same one: thread 0, which factorised A_c and whose cache holds the factor (taken by whichever thread
-// came first, as in e38d293, the solve cost 1.3 times its one-thread time on two threads, now about 1.0:
-// tests/benchmarks/thread_waits.py on the two builds).
+// break's pressures), depend on T. The coarse solve is exact on any T (to rounding). Before the
+// domains, thread 0 factorised A_c and solved with it while the others waited; with two domains the
+// pressure solve of the 2D dam break at l0 0.006 (2,285 coarse unknowns, a separator of about 35)
+// went from 9.7 to 8.5 ms a step on two threads of this 2-core machine (solver_benchmark.py's
+// "solve [ms/step]", README "Two domains for the coarse solve").
 //
 // Used as Eigen's preconditioner type: set_aggregates(), then ConjugateGradient::compute(A) calls
 // compute(A), which keeps a view of A (A must outlive the solve) and factorises A_c. The catalogue's
