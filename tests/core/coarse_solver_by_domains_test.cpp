@@ -74,13 +74,17 @@ double relative_error(const GridSystem& g, const mps::CoarseSolverByDomains& sol
   return (solve(solver, b, threads) - expected).norm() / expected.norm();
 }
 
-TEST(CoarseSolverByDomains, one_domain_on_one_thread_is_the_direct_solve) {
-  const GridSystem g = grid(40, 20, 1, 0.05);
+// Asked for `domains`, the solver makes one domain without a separator and solves exactly.
+void expect_one_exact_domain(const GridSystem& g, int domains, int threads) {
   mps::CoarseSolverByDomains solver;
-  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 1));
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, domains));
   EXPECT_EQ(solver.domain_count(), 1);
   EXPECT_EQ(solver.separator_size(), 0);
-  EXPECT_LT(relative_error(g, solver, 1), 1e-12);
+  EXPECT_LT(relative_error(g, solver, threads), 1e-12);
+}
+
+TEST(CoarseSolverByDomains, one_domain_on_one_thread_is_the_direct_solve) {
+  expect_one_exact_domain(grid(40, 20, 1, 0.05), 1, 1);
 }
 
 TEST(CoarseSolverByDomains, two_domains_cut_across_the_long_side_and_solve_exactly) {
@@ -103,12 +107,8 @@ TEST(CoarseSolverByDomains, three_domains_on_a_team_of_two) {
 }
 
 TEST(CoarseSolverByDomains, a_separator_larger_than_twice_the_root_of_n_falls_back_to_one_domain) {
-  const GridSystem g = grid(14, 12, 12, 0.05);  // a cut across x separates a 12 x 12 plane: 144 > 2 sqrt(2016)
-  mps::CoarseSolverByDomains solver;
-  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 2));
-  EXPECT_EQ(solver.domain_count(), 1);
-  EXPECT_EQ(solver.separator_size(), 0);
-  EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+  // A cut across x would separate a 12 x 12 plane: 144 > 2 sqrt(2016).
+  expect_one_exact_domain(grid(14, 12, 12, 0.05), 2, 2);
 }
 
 TEST(CoarseSolverByDomains, a_matrix_that_is_not_positive_definite_is_refused) {
