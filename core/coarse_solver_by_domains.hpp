@@ -12,8 +12,10 @@
 // The result is that of one factorisation of A_c (to rounding), but the orderings, factorisations
 // and triangular solves of the domains run at the same time, each on 1/T of the unknowns. On one
 // thread there is one domain and no separator: Eigen's LDLT of A_c in AMD order.
-// A separator of more than 2 sqrt(n) unknowns (a 3D cut: its dense Schur complement would cost more
-// than the domains save) falls back to one domain, factorised on thread 0.
+// A separator of more than 2 sqrt(n) unknowns (a cut through a 3D block: the dense Schur complement's
+// factorisation grows as s^3 while the domains save a part of a sparse one) falls back to one domain,
+// factorised on thread 0. In 2D the separator is a column of cells across the fluid (about 35 of
+// 2,285 unknowns in the dam break at l0 0.006).
 #pragma once
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
