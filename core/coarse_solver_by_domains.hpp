@@ -14,8 +14,7 @@
 // thread there is one domain and no separator: Eigen's LDLT of A_c in AMD order.
 // A separator of more than 2 sqrt(n) unknowns (a cut through a 3D block: the dense Schur complement's
 // factorisation grows as s^3 while the domains save a part of a sparse one) falls back to one domain,
-// factorised on thread 0. In 2D the separator is a column of cells across the fluid (about 35 of
-// 2,285 unknowns in the dam break at l0 0.006).
+// factorised on thread 0. In 2D the separator is a column of cells across the fluid.
 #pragma once
 #include <Eigen/Dense>
 #include <Eigen/Sparse>

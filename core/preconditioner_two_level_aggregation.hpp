@@ -28,7 +28,7 @@
 // on T threads the preconditioner, and so the last bits of the solution (about 1e-11 of the dam
 // break's pressures), depend on T. The coarse solve is exact on any T (to rounding). Before the
 // domains, thread 0 factorised A_c and solved with it while the others waited; with two domains the
-// pressure solve of the 2D dam break at l0 0.006 (2,285 coarse unknowns, a separator of about 35)
+// pressure solve of the 2D dam break at l0 0.006 (about 2,300 coarse unknowns, a separator of one column)
 // went from 9.7 to 8.5 ms a step on two threads of this 2-core machine (solver_benchmark.py's
 // "solve [ms/step]", README "Two domains for the coarse solve").
 //
