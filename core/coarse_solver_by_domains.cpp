@@ -143,7 +143,6 @@ bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, cons
     }
   }
   const int s = separator_size();
-  separator_solution_.resize(s);
   if (!positive || s == 0) return positive;
   // S = A_SS - sum_t L_St D_t L_St^T.
   std::vector<int> position(static_cast<std::size_t>(a.rows()), -1);
@@ -180,19 +179,23 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
     domain.separator_sum.noalias() = domain.separator_factor.triangularView<Eigen::Lower>() * domain.work.tail(separator_size());
   }
 #pragma omp barrier
-  if (t == 0 && separator_size() > 0) {  // x_S = S^-1 (b_S - sum_t L_St u_t)
-    for (int i = 0; i < separator_size(); ++i) separator_solution_[i] = b(separator_[i]);
-    for (const Domain& domain : domains_) separator_solution_ += domain.separator_sum;  // - L_St u_t
-    separator_solution_ = schur_.solve(separator_solution_);
-    for (int i = 0; i < separator_size(); ++i) x[separator_[i]] = separator_solution_[i];
+  // x_S = S^-1 (b_S - sum_t L_St u_t), on each thread that needs it: the same operations give the
+  // same numbers on each, and there is no barrier to wait at before the domains go on.
+  Eigen::VectorXd separator_solution(separator_size());
+  if (separator_size() > 0 && (t < count || t == 0)) {
+    for (int i = 0; i < separator_size(); ++i) separator_solution[i] = b(separator_[i]);
+    for (const Domain& domain : domains_) separator_solution += domain.separator_sum;  // - L_St u_t
+    separator_solution = schur_.solve(separator_solution);
+    if (t == 0) {
+      for (int i = 0; i < separator_size(); ++i) x[separator_[i]] = separator_solution[i];
+    }
   }
-#pragma omp barrier
   for (int d = t; d < count; d += threads) {  // x_t = L_t^-T (D_t^-1 u_t - L_St^T x_S)
     const Domain& domain = domains_[d];
     // [D_t^-1 u_t; L_SS^T x_S] through L^-T: the separator part becomes x_S, the domain's x_t.
     domain.work.head(domain.size) = domain.work.head(domain.size).cwiseProduct(domain.inverse_pivot);
     domain.work.tail(separator_size()).noalias() =
-        domain.separator_factor.triangularView<Eigen::Lower>().transpose() * separator_solution_;
+        domain.separator_factor.triangularView<Eigen::Lower>().transpose() * separator_solution;
     domain.factor.matrixU().solveInPlace(domain.work);
     for (int k = 0; k < domain.size; ++k) x[domain.order[k]] = domain.work[k];
   }

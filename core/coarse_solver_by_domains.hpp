@@ -8,7 +8,8 @@
 // L = [L_t 0; L_St L_SS], so that L_t D_t L_t^T = A_tt and L_St D_t L_t^T = A_St. Then
 //   S   = A_SS - sum_t A_St A_tt^-1 A_tS = A_SS - sum_t L_St D_t L_St^T   (dense, Eigen's LLT),
 // and a solve is the block elimination with the domains first:
-//   u_t = L_t^-1 b_t;   x_S = S^-1 (b_S - sum_t L_St u_t);   x_t = L_t^-T (D_t^-1 u_t - L_St^T x_S).
+//   u_t = L_t^-1 b_t;   x_S = S^-1 (b_S - sum_t L_St u_t);   x_t = L_t^-T (D_t^-1 u_t - L_St^T x_S),
+// with one barrier, after the u_t (each thread solves the small separator system itself).
 // The result is that of one factorisation of A_c (to rounding), but the orderings, factorisations
 // and triangular solves of the domains run at the same time, each on 1/T of the unknowns. On one
 // thread there is one domain and no separator: Eigen's LDLT of A_c in AMD order.
@@ -54,7 +55,6 @@ class CoarseSolverByDomains {
   std::vector<Domain> domains_;
   std::vector<int> separator_;  // S, increasing
   Eigen::LLT<Eigen::MatrixXd> schur_;
-  mutable Eigen::VectorXd separator_solution_;
 };
 
 }  // namespace mps
