@@ -31,7 +31,9 @@ std::vector<int> slabs(const std::vector<Vec3>& point, int domains) {
     std::nth_element(sorted.begin(), nth, sorted.end());
     bound[t - 1] = *nth;
   }
-  for (int c = 0; c < n; ++c) slab[c] = static_cast<int>(std::upper_bound(bound.begin(), bound.end(), key[c]) - bound.begin());
+  for (int c = 0; c < n; ++c) {
+    slab[c] = static_cast<int>(std::upper_bound(bound.begin(), bound.end(), key[c]) - bound.begin());
+  }
   return slab;
 }
 }  // namespace
@@ -53,7 +55,8 @@ void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std:
     std::fill(slab.begin(), slab.end(), 0);
     domains = 1;
   }
-  if (domain_count() != std::max(1, domains)) domains_ = std::vector<Domain>(std::max(1, domains));  // no moves: a factor is not movable
+  domains = std::max(1, domains);
+  if (domain_count() != domains) domains_ = std::vector<Domain>(domains);  // built in place: a factor cannot move
   for (Domain& domain : domains_) domain.order.clear();
   std::vector<char> in_separator(n, 0);
   for (const int c : separator_) in_separator[c] = 1;
@@ -122,7 +125,9 @@ bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& 
   const Eigen::SparseMatrix<double>& l = domain.factor.matrixL().nestedExpression();
   domain.separator_factor = Eigen::MatrixXd::Identity(s, s);
   for (int j = size; j < m; ++j) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it) domain.separator_factor(it.row() - size, j - size) = it.value();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(l, j); it; ++it) {
+      domain.separator_factor(it.row() - size, j - size) = it.value();
+    }
   }
   domain.inverse_pivot = domain.factor.vectorD().head(size).cwiseInverse();
   domain.work.resize(m);
@@ -176,7 +181,8 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
     for (int k = 0; k < domain.size; ++k) domain.work[k] = b(domain.order[k]);
     domain.work.tail(separator_size()).setZero();
     domain.factor.matrixL().solveInPlace(domain.work);  // its separator part is v = -L_SS^-1 L_St u_t
-    domain.separator_sum.noalias() = domain.separator_factor.triangularView<Eigen::Lower>() * domain.work.tail(separator_size());
+    domain.separator_sum.noalias() =
+        domain.separator_factor.triangularView<Eigen::Lower>() * domain.work.tail(separator_size());
   }
 #pragma omp barrier
   // x_S = S^-1 (b_S - sum_t L_St u_t), on each thread that needs it: the same operations give the
