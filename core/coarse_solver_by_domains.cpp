@@ -188,7 +188,7 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
   // x_S = S^-1 (b_S - sum_t L_St u_t), on each thread that needs it: the same operations give the
   // same numbers on each, and there is no barrier to wait at before the domains go on.
   Eigen::VectorXd separator_solution(separator_size());
-  if (separator_size() > 0 && (t < count || t == 0)) {
+  if (separator_size() > 0 && t < count) {
     for (int i = 0; i < separator_size(); ++i) separator_solution[i] = b(separator_[i]);
     for (const Domain& domain : domains_) separator_solution += domain.separator_sum;  // - L_St u_t
     separator_solution = schur_.solve(separator_solution);

@@ -113,7 +113,7 @@ TEST(CoarseSolverByDomains, a_separator_larger_than_twice_the_root_of_n_falls_ba
 
 TEST(CoarseSolverByDomains, a_matrix_that_is_not_positive_definite_is_refused) {
   GridSystem g = grid(40, 20, 1, 0.05);
-  g.matrix.coeffRef(5, 5) = 0.0;  // a zero pivot in the first domain
+  g.matrix.coeffRef(5, 5) = 0.0;  // indefinite: the first domain's factor gets a pivot that is not positive
   mps::CoarseSolverByDomains solver;
   EXPECT_FALSE(solver.factorize(g.matrix, g.point, 2));
 }
