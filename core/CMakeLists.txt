@@ -25,6 +25,7 @@ add_library(mps_core
   linear_solver_iterative.cpp
   loop_schedule.cpp
   neighbour_search.cpp
+  particle_shares.cpp
   particles.cpp
   poisson_pressure.cpp
   poisson_source.cpp

@@ -2,21 +2,24 @@
 
 #include <limits>
 
-#include "loop_schedule.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
 void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
-  change_.assign(n, Vec3::Zero());
+  change_.resize(n);  // each element written below, by the thread that reads it next
   // Positions at r^n are tested where the step takes them; the search at r^n holds every pair that
   // can meet within `distance` there while each moves less than (re - distance)/2: a Courant
   // number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (!particles.is_fluid(i)) continue;
+  const ParticleShares& shares = neighbours.fluid_shares();
+  for_each_particle(shares, n, [&](long i) {
+    if (!particles.is_fluid(i)) {
+      change_[i] = Vec3::Zero();
+      return;
+    }
     const Vec3 xi = particles.position[i] + ahead * particles.velocity[i];
     Vec3 du = wall_change(particles, neighbours, i, xi);
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
@@ -30,25 +33,23 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
       if (approach < 0.0) du += factor * approach * normal;
     }
     change_[i] = du;
-  }
+  });
   const double shift = at_predicted ? dt : 0.0;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares, n, [&](long i) {
     particles.velocity[i] += change_[i];
     particles.position[i] += shift * change_[i];
-  }
+  });
 }
 
 void CollisionWallSurface::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {
   const long n = static_cast<long>(particles.size());
   // Each particle reads only its own position and the fixed walls': no pass of its own is needed.
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (!particles.is_fluid(i)) continue;
+  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+    if (!particles.is_fluid(i)) return;
     const Vec3 du = wall_change(particles, neighbours, i, particles.position[i]);
     particles.velocity[i] += du;
     particles.position[i] += dt * du;
-  }
+  });
 }
 
 // The normal where i stands, its distance from the wall at xi.

@@ -1,6 +1,6 @@
 #include "dynamic_stabilisation.hpp"
 
-#include "loop_schedule.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -14,11 +14,14 @@ double share(ParticleType partner) { return partner == ParticleType::lost ? 0.0 
 
 void DynamicStabilisation::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {
   const long n = static_cast<long>(particles.size());
-  change_.assign(n, Vec3::Zero());
+  change_.resize(n);  // each element written below, by the thread that reads it next
   // All changes from the positions at r^{n+1} before any particle moves (pairwise antisymmetric).
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (!particles.is_fluid(i)) continue;
+  const ParticleShares& shares = neighbours.fluid_shares();
+  for_each_particle(shares, n, [&](long i) {
+    if (!particles.is_fluid(i)) {
+      change_[i] = Vec3::Zero();
+      return;
+    }
     Vec3 du = Vec3::Zero();
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
@@ -28,12 +31,11 @@ void DynamicStabilisation::after_correction(Particles& particles, const Neighbou
       du -= share(particles.type[j]) * (distance_ - r) / dt * (rij / r);
     }
     change_[i] = du;
-  }
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  });
+  for_each_particle(shares, n, [&](long i) {
     particles.velocity[i] += change_[i];
     particles.position[i] += dt * change_[i];
-  }
+  });
 }
 
 }  // namespace mps

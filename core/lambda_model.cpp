@@ -18,10 +18,11 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   // A guard, not physics: lambda* must stay positive for the matrix to stay definite.
   constexpr double kSmallestFraction = 0.1;
   const long n = static_cast<long>(particles.size());
-  lambda.assign(n, scale.lambda);
+  lambda.resize(n);  // each element written below, by the thread that reads it next
   const PairWeights weight = neighbours.weights(kernel, scale.re);
 #pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
+    lambda[i] = scale.lambda;
     if (!particles.carries_pressure(i)) continue;
     double sum_w = 0.0;
     double sum_u2w = 0.0;

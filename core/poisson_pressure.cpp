@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "errors.hpp"
-#include "loop_schedule.hpp"
+#include "particle_shares.hpp"
 #include "resize_discarding.hpp"
 
 namespace mps {
@@ -67,19 +67,22 @@ void PoissonPressure::assemble(const PressureContext& context) {
   const double coefficient = 2.0 * p.dimension / lap.n0;
   const double compressibility = context.density * options_.compressibility / (context.dt * context.dt);
   const long rows = static_cast<long>(particle_of_row_.size());
+  const long n = static_cast<long>(p.size());
+  // Rows on the thread of their particle in the fluid loops (particle_shares.hpp).
+  const ParticleShares& shares = nb.fluid_shares();
 
   matrix_.resize(rows, rows);
   std::vector<int> row_length(rows + 1, 0);
-#pragma omp parallel for schedule(runtime)
-  for (long r = 0; r < rows; ++r) {
-    const int i = particle_of_row_[r];
+  for_each_particle(shares, n, [&](long i) {
+    const int r = row_of_[i];
+    if (r < 0) return;
     int count = 1;
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const int j = nb.neighbour(k);
       if (row_of_[j] >= 0 && couples(context, i, j) && nb.within(p.position, i, k, lap.re)) ++count;
     }
     row_length[r + 1] = count;
-  }
+  });
   for (long r = 0; r < rows; ++r) row_length[r + 1] += row_length[r];
   // A matrix with more entries than there is room for is allocated anew: Eigen would copy the old
   // entries into the larger arrays, holding both at once, and every entry is written below. The
@@ -94,12 +97,11 @@ void PoissonPressure::assemble(const PressureContext& context) {
   rhs_.resize(rows);
 
   const PairWeights weight = nb.weights(context.kernel, lap.re);
-#pragma omp parallel
-  {
-    std::vector<std::pair<int, double>> entries;  // one per thread, reused row after row
-#pragma omp for schedule(runtime)
-  for (long r = 0; r < rows; ++r) {
-    const int i = particle_of_row_[r];
+  row_entries_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  for_each_particle(shares, n, [&](long i) {
+    const int r = row_of_[i];
+    if (r < 0) return;
+    std::vector<std::pair<int, double>>& entries = row_entries_[omp_get_thread_num()].list;
     int* columns = matrix_.innerIndexPtr() + row_length[r];
     double* values = matrix_.valuePtr() + row_length[r];
     entries.clear();
@@ -122,8 +124,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
       values[e] = entries[e].second;
     }
     rhs_[r] = rhs;
-  }
-  }
+  });
 }
 
 PressureContext PoissonPressure::source_context(const PressureContext& context) {

@@ -7,10 +7,10 @@ void PoissonSourcePnd::compute(const PressureContext& context, std::vector<doubl
   const double n0 = context.scales.number_density.n0;
   const double factor = -relaxation_ * context.density / (context.dt * context.dt);
   const long n = static_cast<long>(p.size());
-  source.assign(n, 0.0);
+  source.resize(n);  // each element written below, by the thread that reads it next
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    if (p.carries_pressure(i)) source[i] = factor * (p.number_density[i] - n0) / n0;
+    source[i] = p.carries_pressure(i) ? factor * (p.number_density[i] - n0) / n0 : 0.0;
   }
 }
 

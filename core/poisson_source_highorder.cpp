@@ -11,10 +11,13 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
   const std::vector<Vec3>& u = context.velocity;
   const double factor = -context.density / (scale.n0 * context.dt);
   const long n = static_cast<long>(p.size());
-  source.assign(n, 0.0);
+  source.resize(n);  // each element written below, by the thread that reads it next
 #pragma omp parallel for schedule(runtime)
   for (long i = 0; i < n; ++i) {
-    if (!p.carries_pressure(i)) continue;
+    if (!p.carries_pressure(i)) {
+      source[i] = 0.0;
+      continue;
+    }
     double rate = 0.0;  // (Dn/Dt)_i
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
       const int j = nb.neighbour(k);

@@ -57,11 +57,13 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
   const auto minimum = [&](long i) { return Form::kUsesMinimum ? pmin_[i] : 0.0; };
   const long n = static_cast<long>(particles.size());
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
-  acceleration.assign(n, Vec3::Zero());
+  acceleration.resize(n);  // each element written below, by the thread that reads it next
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (!particles.is_fluid(i)) continue;
+  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+    if (!particles.is_fluid(i)) {
+      acceleration[i] = Vec3::Zero();
+      return;
+    }
     const Vec3& xi = particles.position[i];
     const double p_i = particles.pressure[i];
     Vec3 sum = Vec3::Zero();
@@ -87,7 +89,7 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
       }
     }
     acceleration[i] = factor * sum;
-  }
+  });
 }
 
 template class PairwisePressureGradient<GradientStandard>;

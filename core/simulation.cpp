@@ -178,16 +178,15 @@ void Simulation::predict_velocity(double dt) {
   const double nu = spec_.physics.viscosity;
   const Vec3 g = gravity();
   const long n = static_cast<long>(particles_.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) work_[i] = nu * work_[i] + g;
+  const ParticleShares& shares = neighbours_.fluid_shares();
+  for_each_particle(shares, n, [&](long i) { work_[i] = nu * work_[i] + g; });
   if (models_.turbulence) {
     PhaseTimer::Scope scope(timer_, "model:turbulence");
     models_.turbulence->add_acceleration(particles_, neighbours_, *models_.kernel, scales_, dt, work_);
   }
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares, n, [&](long i) {
     if (particles_.is_fluid(i)) particles_.velocity[i] += dt * work_[i];
-  }
+  });
 }
 
 Vec3 Simulation::gravity() const {
@@ -250,10 +249,9 @@ void Simulation::step(double step_dt) {
     // r* = r^n + dt u*, then a second search at r* (EQUATIONS.md B, PND-based step 4).
     PhaseTimer::Scope scope(timer_, "neighbours");
     start_position_ = particles_.position;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+    for_each_particle(neighbours_.fluid_shares(), n, [&](long i) {
       if (particles_.is_fluid(i)) particles_.position[i] += dt * particles_.velocity[i];
-    }
+    });
     mark_lost_particles();
     neighbours_.build(particles_.position, particles_.type);
   }

@@ -1,6 +1,6 @@
 #include "viscous_laplacian.hpp"
 
-#include "loop_schedule.hpp"
+#include "particle_shares.hpp"
 #include "reference_values.hpp"
 
 namespace mps {
@@ -9,10 +9,12 @@ template <typename WeightOf>
 void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSearch& neighbours,
                                  const OperatorScale& scale, WeightOf weight_of, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
-  laplacian.assign(n, Vec3::Zero());
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (!particles.is_fluid(i)) continue;
+  laplacian.resize(n);  // each element written below, by the thread that reads it next
+  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+    if (!particles.is_fluid(i)) {
+      laplacian[i] = Vec3::Zero();
+      return;
+    }
     Vec3 sum = Vec3::Zero();
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
@@ -20,7 +22,7 @@ void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSear
       sum += weight_of(i, k) * (particles.velocity[j] - particles.velocity[i]);
     }
     laplacian[i] = factor_ * sum;
-  }
+  });
 }
 
 void LatticeCalibratedLaplacian::apply(const Particles& particles, const NeighbourSearch& neighbours,
