@@ -14,8 +14,7 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
   // number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
-  const ParticleShares& shares = neighbours.fluid_shares();
-  for_each_particle(shares, n, [&](long i) {
+  for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {
       change_[i] = Vec3::Zero();
       return;
@@ -35,16 +34,17 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
     change_[i] = du;
   });
   const double shift = at_predicted ? dt : 0.0;
-  for_each_particle(shares, n, [&](long i) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
     particles.velocity[i] += change_[i];
     particles.position[i] += shift * change_[i];
-  });
+  }
 }
 
 void CollisionWallSurface::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {
   const long n = static_cast<long>(particles.size());
   // Each particle reads only its own position and the fixed walls': no pass of its own is needed.
-  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+  for_each_particle(wall_shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) return;
     const Vec3 du = wall_change(particles, neighbours, i, particles.position[i]);
     particles.velocity[i] += du;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "neighbour_search.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -42,6 +43,8 @@ class PairCollision : public CollisionModel {
   double distance_;
   double restitution_;
   std::vector<Vec3> change_;
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  ParticleShares shares_;
 };
 
 // [mps.c]: every particle is a partner, wall and dummy particles as equal masses at rest, so a
@@ -88,6 +91,8 @@ class CollisionWallSurface final : public PairCollision {
  private:
   double surface_offset_;
   double normal_radius_;
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  ParticleShares wall_shares_;
 };
 
 }  // namespace mps

@@ -16,8 +16,7 @@ void DynamicStabilisation::after_correction(Particles& particles, const Neighbou
   const long n = static_cast<long>(particles.size());
   change_.resize(n);  // each element written below, by the thread that reads it next
   // All changes from the positions at r^{n+1} before any particle moves (pairwise antisymmetric).
-  const ParticleShares& shares = neighbours.fluid_shares();
-  for_each_particle(shares, n, [&](long i) {
+  for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {
       change_[i] = Vec3::Zero();
       return;
@@ -32,10 +31,11 @@ void DynamicStabilisation::after_correction(Particles& particles, const Neighbou
     }
     change_[i] = du;
   });
-  for_each_particle(shares, n, [&](long i) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
     particles.velocity[i] += change_[i];
     particles.position[i] += dt * change_[i];
-  });
+  }
 }
 
 }  // namespace mps

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "collision_model.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -26,6 +27,8 @@ class DynamicStabilisation final : public CollisionModel {
  private:
   double distance_;
   std::vector<Vec3> change_;
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  ParticleShares shares_;
 };
 
 }  // namespace mps

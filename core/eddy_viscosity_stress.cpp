@@ -6,7 +6,7 @@ namespace mps {
 
 void EddyViscosityStress::compute_strain(const Particles& particles, const NeighbourSearch& neighbours,
                                          const Kernel& kernel, const OperatorScale& scale) {
-  velocity_gradient(particles, neighbours, kernel, scale, particles.velocity, gradient_);
+  velocity_gradient(particles, neighbours, kernel, scale, particles.velocity, gradient_, gradient_shares_);
   strain_.resize(gradient_.size());
   const long n = static_cast<long>(gradient_.size());
 #pragma omp parallel for schedule(static)
@@ -21,7 +21,7 @@ void EddyViscosityStress::add_divergence(const Particles& particles, const Neigh
   stress_.resize(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) stress_[i] = 2.0 * eddy_viscosity[i] * strain_[i];  // eq. 35, tau/rho
-  tensor_divergence(particles, neighbours, kernel, scale, stress_, divergence_);
+  tensor_divergence(particles, neighbours, kernel, scale, stress_, divergence_, divergence_shares_);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) acceleration[i] += divergence_[i];
 }

@@ -27,6 +27,7 @@ class EddyViscosityStress {
   std::vector<Mat3> strain_;
   std::vector<Mat3> stress_;
   std::vector<Vec3> divergence_;
+  ParticleShares gradient_shares_, divergence_shares_;  // of the two operators' loops (particle_shares.hpp)
 };
 
 }  // namespace mps

@@ -1,6 +1,5 @@
 #include "free_surface.hpp"
 
-#include "loop_schedule.hpp"
 #include "reference_values.hpp"
 
 namespace mps {
@@ -26,8 +25,7 @@ FreeSurfaceNeighbourCount::FreeSurfaceNeighbourCount(double beta, double re_over
 void FreeSurfaceNeighbourCount::flag(Particles& particles, const NeighbourSearch& neighbours,
                                      const OperatorScale& scale) const {
   const long n = static_cast<long>(particles.size());
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares_, n, [&](long i) {
     const double density = particles.number_density[i];
     bool surface = false;
     if (particles.carries_pressure(i) && density < beta_ * scale.n0) {
@@ -41,7 +39,7 @@ void FreeSurfaceNeighbourCount::flag(Particles& particles, const NeighbourSearch
       surface = density < kSurelySurface * scale.n0 || count < kCountShare * lattice_count_;
     }
     particles.free_surface[i] = surface;
-  }
+  });
 }
 
 }  // namespace mps

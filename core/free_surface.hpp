@@ -2,6 +2,7 @@
 #pragma once
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 #include "particles.hpp"
 
 namespace mps {
@@ -37,6 +38,8 @@ class FreeSurfaceNeighbourCount final : public FreeSurfaceRule {
  private:
   double beta_;
   double lattice_count_;  // N0
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_;
 };
 
 }  // namespace mps

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "loop_schedule.hpp"
 
 namespace mps {
 
@@ -20,10 +19,9 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   const long n = static_cast<long>(particles.size());
   lambda.resize(n);  // each element written below, by the thread that reads it next
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares_, n, [&](long i) {
     lambda[i] = scale.lambda;
-    if (!particles.carries_pressure(i)) continue;
+    if (!particles.carries_pressure(i)) return;
     double sum_w = 0.0;
     double sum_u2w = 0.0;
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
@@ -36,7 +34,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
     if (sum_w > 0.0) {
       lambda[i] = std::max(kSmallestFraction * scale.lambda, scale.lambda - dt * dt * sum_u2w / sum_w);
     }
-  }
+  });
 }
 
 }  // namespace mps

@@ -5,6 +5,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -32,6 +33,10 @@ class LambdaCorrected final : public LambdaModel {
   void compute(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                const OperatorScale& scale, double dt, const std::vector<Vec3>& velocity,
                std::vector<double>& lambda) const override;
+
+ private:
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_;
 };
 
 }  // namespace mps

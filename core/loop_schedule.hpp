@@ -1,14 +1,16 @@
 // How the particle loops that visit each particle's neighbours are shared among OpenMP threads:
-// `schedule(runtime)`, so that OMP_SCHEDULE chooses, and static (equal contiguous shares) where it
-// is not set (use_default_loop_schedule, called when a Simulation is built; libgomp's own default
+// as OMP_SCHEDULE chooses (`schedule(runtime)`) where it is set, and else statically, in contiguous
+// shares that each loop moves toward equal time on the threads (particle_shares.hpp); the default
+// is set by use_default_loop_schedule, called when a Simulation is built (libgomp's own default
 // would be dynamic with chunks of one particle).
 //
 // Static keeps each particle on the same thread from loop to loop, so that the fields a thread
 // writes in one loop are in its own core's cache when it reads them in the next: on this 2-core
 // machine 3.5 % more particle-steps a second than dynamic chunks of 256 on two threads (README,
 // "Speed, time step and blow-ups", with the command). On a host whose cores run at unequal speeds
-// the faster thread waits at the end of each loop; there OMP_SCHEDULE=dynamic,256 lets the threads
-// take chunks as they finish (the README's 2026-12-15 measurements).
+// the shares follow, as they balance time; where the speeds change faster than from one run of a
+// loop to the next, OMP_SCHEDULE=dynamic,256 lets the threads take chunks as they finish (the
+// README's 2026-12-15 measurements).
 // Each particle's result is computed the same way whichever thread takes it, so these loops'
 // results do not depend on the schedule.
 #pragma once

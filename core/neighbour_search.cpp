@@ -208,17 +208,6 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
     fill_regions(position);
   }
   release_binning();
-  share_fluid(type);
-}
-
-void NeighbourSearch::share_fluid(const std::vector<ParticleType>& type) {
-  const long n = static_cast<long>(type.size());
-  fluid_cost_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    fluid_cost_[i] = type[i] == ParticleType::fluid ? static_cast<long>(end_[i] - begin_[i]) + 1 : 0;
-  }
-  fluid_shares_.balance(fluid_cost_, omp_get_max_threads());
 }
 
 // The binning is rebuilt by every build() and read by nothing else: freed here, it is not held

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "kernel.hpp"
-#include "particle_shares.hpp"
 #include "particles.hpp"
 #include "uninitialised_allocator.hpp"
 
@@ -44,9 +43,6 @@ class NeighbourSearch {
   // kernel.weight(r_ij, re) of the listed pairs, looked up once per operator (PairWeights below).
   PairWeights weights(const Kernel& kernel, double re) const;
   bool contains(const Vec3& x) const;
-  // The threads' shares of the loops over the fluid (particle_shares.hpp): balanced by the fluid's
-  // pairs at the last build(), the work of those loops.
-  const ParticleShares& fluid_shares() const { return fluid_shares_; }
 
  private:
   long cell_of(const Vec3& x) const;
@@ -57,7 +53,6 @@ class NeighbourSearch {
   void size_regions(const std::vector<std::size_t>& used);
   void release_binning();
   void store_weights(std::size_t first, const std::vector<double>& distance);
-  void share_fluid(const std::vector<ParticleType>& type);
 
   int dimension_ = 2;
   double radius_ = 0.0;
@@ -76,8 +71,6 @@ class NeighbourSearch {
   const Kernel* kernel_ = nullptr;
   std::vector<double> weight_radius_;
   std::vector<std::vector<double>> weight_;  // per cached radius, per pair
-  std::vector<long> fluid_cost_;  // per particle: its pairs and itself if fluid, else 0
-  ParticleShares fluid_shares_;
 };
 
 // |x_j - x_i|: for a listed pair at the positions of the last build() or refresh(), sqrt of the

@@ -3,26 +3,36 @@
 // difference (f_j - f_i) combined with r_ij: a dot product gives the divergence (eq. 13), an
 // outer product the velocity gradient (eq. 36), a tensor times r_ij a row-wise divergence.
 #pragma once
+#include <type_traits>
 #include <vector>
 
 #include "kernel.hpp"
-#include "loop_schedule.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
+template <typename Result>
+Result zero_sum() {
+  if constexpr (std::is_arithmetic_v<Result>) {
+    return Result(0);
+  } else {
+    return Result::Zero();
+  }
+}
+
+// `shares`: the calling loop's (particle_shares.hpp).
 template <typename Result, typename Term, typename Includes>
 void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                        const OperatorScale& scale, Includes includes_particle, Term term,
-                       std::vector<Result>& out) {
+                       std::vector<Result>& out, ParticleShares& shares) {
   const long n = static_cast<long>(particles.size());
   const double factor = static_cast<double>(particles.dimension) / scale.n0;
   out.resize(n);
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    Result sum = Result::Zero();
+  for_each_particle(shares, n, [&](long i) {
+    Result sum = zero_sum<Result>();
     if (includes_particle(i)) {
       for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
         const int j = neighbours.neighbour(k);
@@ -34,7 +44,7 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
       }
     }
     out[i] = factor * sum;
-  }
+  });
 }
 
 }  // namespace mps

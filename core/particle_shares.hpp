@@ -1,11 +1,15 @@
-// Where the particle loops cut the particles among the threads when they share statically
-// (loop_schedule.hpp): contiguous ranges in thread order, chosen after each neighbour search so
-// that each holds about the same work (balance). Equal numbers of particles are not equal work: a
-// loop that skips all but the fluid, on a scene whose particle order puts more of the fluid in one
-// half (a tank's lattice numbered along x, the column at one end: 56 % of the fluid in the first
-// half at l0 0.012), leaves the other thread waiting at the end of each such loop. Every loop that
-// reads the same shares keeps a particle on the same thread, so that the fields it wrote in one loop
-// are in its core's cache in the next.
+// Where a particle loop cuts the particles among the threads when loops share statically
+// (loop_schedule.hpp): contiguous ranges in thread order, one set per loop, each moved at every run
+// of its loop toward equal time on the threads (rebalance, from the times of the run before).
+// Equal numbers of particles are not equal work: the loops skip all but the fluid (or the fluid
+// and walls, or the pressure's unknowns), and a scene's particle order can put more of these in
+// one part (a tank's lattice numbered along x with the column at one end: at l0 0.012 the first
+// half holds 56 % of the fluid, and the wall rows under the surge lie in the second). On equal
+// shares the other thread waits at the end of each loop; one set for all loops evens out their sum
+// but not each loop. The ranges of different loops differ by a few per cent of the particles, so
+// most particles stay on one thread from loop to loop, their fields in that core's cache. Which
+// thread computes a particle never changes how (each result is the particle's own), so the results
+// do not depend on the shares.
 #pragma once
 #include <omp.h>
 
@@ -18,28 +22,47 @@ namespace mps {
 
 class ParticleShares {
  public:
-  // Cuts [0, cost.size()) into `threads` ranges of about equal summed cost (cost >= 0); where
-  // everything costs nothing, into equal numbers of particles.
-  void balance(const std::vector<long>& cost, int threads);
-  // [first, last) of thread t of a team of `threads` over [0, n): its balanced range when n and
-  // the team are those balanced for, else an equal share (the shares of an earlier search, or a
-  // team of another size, as a nested region has).
+  // Moves each bound halfway toward where the time measured since the last call (add_time) would
+  // be equal, the time of each range spread evenly over its particles; equal numbers where nothing
+  // was measured, or n or the team size changed. Halfway: one run's time is noisy, and the work
+  // moves with the flow.
+  void rebalance(long n, int threads);
+  // [first, last) of thread t of a team of `threads` over [0, n): its range when n and the team are
+  // those of the last rebalance, else an equal share (a team of another size, as a nested one).
   std::pair<long, long> range(int t, int threads, long n) const;
+  // Thread t of a team of `threads` spent `seconds` on its range of a loop over [0, n) (read by the
+  // next rebalance; not counted where range() gave an equal share).
+  void add_time(int t, int threads, long n, double seconds) const {
+    if (balanced_for(threads, n)) busy_[static_cast<std::size_t>(t)].seconds += seconds;
+  }
 
  private:
+  struct alignas(64) Clock {  // one per thread, a cache line each: each thread writes its own
+    double seconds = 0.0;
+  };
+  bool balanced_for(int threads, long n) const {
+    return n == size_ && threads + 1 == static_cast<int>(bound_.size());
+  }
+
   long size_ = 0;
   std::vector<long> bound_{0, 0};  // thread t's range: bound_[t] .. bound_[t + 1]
+  mutable std::vector<Clock> busy_ = std::vector<Clock>(1);
 };
 
-// visit(i) for every i in [0, n) on a new team: each thread its range where loops share statically,
-// else in the chunks OMP_SCHEDULE gives.
+// visit(i) for every i in [0, n) on a new team: each thread its range of `shares`, rebalanced first
+// and timed for the next run, where loops share statically; else in the chunks OMP_SCHEDULE gives.
+// `shares` belongs to the calling loop.
 template <typename Visit>
-void for_each_particle(const ParticleShares& shares, long n, Visit visit) {
+void for_each_particle(ParticleShares& shares, long n, Visit visit) {
   if (loops_share_statically()) {
+    shares.rebalance(n, omp_get_max_threads());
 #pragma omp parallel
     {
-      const auto [first, last] = shares.range(omp_get_thread_num(), omp_get_num_threads(), n);
+      const int t = omp_get_thread_num(), team = omp_get_num_threads();
+      const auto [first, last] = shares.range(t, team, n);
+      const double start = omp_get_wtime();
       for (long i = first; i < last; ++i) visit(i);
+      shares.add_time(t, team, n, omp_get_wtime() - start);
     }
   } else {
 #pragma omp parallel for schedule(runtime)

@@ -68,8 +68,8 @@ void PoissonPressure::assemble(const PressureContext& context) {
   const double compressibility = context.density * options_.compressibility / (context.dt * context.dt);
   const long rows = static_cast<long>(particle_of_row_.size());
   const long n = static_cast<long>(p.size());
-  // Rows on the thread of their particle in the fluid loops (particle_shares.hpp).
-  const ParticleShares& shares = nb.fluid_shares();
+  // Both loops' work is each row's neighbours: one set of shares (particle_shares.hpp) for both.
+  ParticleShares& shares = row_shares_;
 
   matrix_.resize(rows, rows);
   std::vector<int> row_length(rows + 1, 0);

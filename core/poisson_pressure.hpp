@@ -25,6 +25,8 @@
 #pragma once
 #include <memory>
 
+#include "particle_shares.hpp"
+
 #include "linear_solver.hpp"
 #include "poisson_source.hpp"
 #include "pressure_formulation.hpp"
@@ -67,6 +69,7 @@ class PoissonPressure final : public PressureFormulation {
     std::vector<std::pair<int, double>> list;
   };
   std::vector<RowEntries> row_entries_;
+  ParticleShares row_shares_;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;

@@ -7,7 +7,7 @@ namespace mps {
 void PoissonSourceDivergence::compute(const PressureContext& context, std::vector<double>& source) const {
   density_term_.compute(context, source);
   velocity_divergence(context.particles, context.neighbours, context.kernel, context.scales.gradient,
-                      context.velocity, divergence_);
+                      context.velocity, divergence_, shares_);
   const double factor = divergence_weight_ * context.density / context.dt;
   const long n = static_cast<long>(source.size());
 #pragma omp parallel for schedule(static)

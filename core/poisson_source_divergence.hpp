@@ -6,6 +6,7 @@
 // (eq. 13) because these formulations do not move the particles to r*. The small gamma term
 // keeps the density from drifting, which a pure divergence source lets accumulate.
 #pragma once
+#include "particle_shares.hpp"
 #include "poisson_source.hpp"
 
 namespace mps {
@@ -21,6 +22,7 @@ class PoissonSourceDivergence final : public PoissonSource {
   double divergence_weight_;
   PoissonSourcePnd density_term_;  // -gamma (rho/dt^2)(n^k - n0)/n0, the form of eq. 25
   mutable std::vector<double> divergence_;
+  mutable ParticleShares shares_;  // of the divergence's loop (particle_shares.hpp)
 };
 
 }  // namespace mps

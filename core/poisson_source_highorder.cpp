@@ -1,6 +1,5 @@
 #include "poisson_source_highorder.hpp"
 
-#include "loop_schedule.hpp"
 
 namespace mps {
 
@@ -12,11 +11,10 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
   const double factor = -context.density / (scale.n0 * context.dt);
   const long n = static_cast<long>(p.size());
   source.resize(n);  // each element written below, by the thread that reads it next
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares_, n, [&](long i) {
     if (!p.carries_pressure(i)) {
       source[i] = 0.0;
-      continue;
+      return;
     }
     double rate = 0.0;  // (Dn/Dt)_i
     for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
@@ -28,7 +26,7 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
       rate += context.kernel.derivative(r, scale.re) * rij.dot(u[j] - u[i]) / r;
     }
     source[i] = factor * rate;
-  }
+  });
 }
 
 }  // namespace mps

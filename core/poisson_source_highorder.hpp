@@ -11,6 +11,7 @@
 // Courant 5) at dt = 1 ms and reads +3.75 % at dt = 0.5 ms; kernel 6 at 3.1 l0 stays within
 // 1.1 % at dt = 0.5-1 ms, which the integration test uses.
 #pragma once
+#include "particle_shares.hpp"
 #include "poisson_source.hpp"
 
 namespace mps {
@@ -18,6 +19,10 @@ namespace mps {
 class PoissonSourcePndHighOrder final : public PoissonSource {
  public:
   void compute(const PressureContext& context, std::vector<double>& source) const override;
+
+ private:
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_;
 };
 
 }  // namespace mps

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 
-#include "loop_schedule.hpp"
 
 namespace mps {
 
@@ -23,12 +22,11 @@ Vec3 moment_corrected(Eigen::Matrix3d moment, const Vec3& sum, int dimension, do
 
 // Pmin_i and where it is: the least pressure over i and its pressure-carrying neighbours (eq. 16).
 void local_minimum(const Particles& particles, const NeighbourSearch& neighbours, double re,
-                   std::vector<double>& pmin, std::vector<int>& argmin) {
+                   std::vector<double>& pmin, std::vector<int>& argmin, ParticleShares& shares) {
   const long n = static_cast<long>(particles.size());
   pmin.resize(n);
   argmin.resize(n);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(shares, n, [&](long i) {
     double best = particles.pressure[i];
     int where = static_cast<int>(i);
     if (particles.carries_pressure(i)) {
@@ -43,7 +41,7 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
     }
     pmin[i] = best;
     argmin[i] = where;
-  }
+  });
 }
 
 }  // namespace
@@ -53,13 +51,13 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
                                                 const Kernel& kernel, const OperatorScale& scale, double density,
                                                 std::vector<Vec3>& acceleration) const {
   static_assert(Form::kUsesMinimum || !Form::kAddsMinimumPartnerTerm, "the partner term needs Pmin");
-  if constexpr (Form::kUsesMinimum) local_minimum(particles, neighbours, scale.re, pmin_, argmin_);
+  if constexpr (Form::kUsesMinimum) local_minimum(particles, neighbours, scale.re, pmin_, argmin_, minimum_shares_);
   const auto minimum = [&](long i) { return Form::kUsesMinimum ? pmin_[i] : 0.0; };
   const long n = static_cast<long>(particles.size());
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
   acceleration.resize(n);  // each element written below, by the thread that reads it next
   const PairWeights weight = neighbours.weights(kernel, scale.re);
-  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+  for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {
       acceleration[i] = Vec3::Zero();
       return;

@@ -7,6 +7,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -40,6 +41,8 @@ class PairwisePressureGradient : public PressureGradient {
  private:
   mutable std::vector<double> pmin_;
   mutable std::vector<int> argmin_;
+  // The loops' thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_, minimum_shares_;
 };
 
 // Eq. 12: f = P_j - P_i (exact for linear fields, attractive where p falls).

@@ -157,15 +157,14 @@ void Simulation::compute_number_density() {
   const long n = static_cast<long>(particles_.size());
   const double re = scales_.number_density.re;
   const PairWeights weight = neighbours_.weights(*models_.kernel, re);
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
+  for_each_particle(number_density_shares_, n, [&](long i) {
     double sum = 0.0;
     for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {
       if (particles_.type[neighbours_.neighbour(k)] == ParticleType::lost) continue;
       sum += weight(particles_.position, i, k);
     }
     particles_.number_density[i] = sum;
-  }
+  });
 }
 
 // Eq. 32, first half, with eq. 34's turbulent stress: u* = u^n + dt (nu <lap u>^n + g + (1/rho) div tau),
@@ -178,15 +177,16 @@ void Simulation::predict_velocity(double dt) {
   const double nu = spec_.physics.viscosity;
   const Vec3 g = gravity();
   const long n = static_cast<long>(particles_.size());
-  const ParticleShares& shares = neighbours_.fluid_shares();
-  for_each_particle(shares, n, [&](long i) { work_[i] = nu * work_[i] + g; });
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) work_[i] = nu * work_[i] + g;
   if (models_.turbulence) {
     PhaseTimer::Scope scope(timer_, "model:turbulence");
     models_.turbulence->add_acceleration(particles_, neighbours_, *models_.kernel, scales_, dt, work_);
   }
-  for_each_particle(shares, n, [&](long i) {
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
     if (particles_.is_fluid(i)) particles_.velocity[i] += dt * work_[i];
-  });
+  }
 }
 
 Vec3 Simulation::gravity() const {
@@ -249,9 +249,10 @@ void Simulation::step(double step_dt) {
     // r* = r^n + dt u*, then a second search at r* (EQUATIONS.md B, PND-based step 4).
     PhaseTimer::Scope scope(timer_, "neighbours");
     start_position_ = particles_.position;
-    for_each_particle(neighbours_.fluid_shares(), n, [&](long i) {
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
       if (particles_.is_fluid(i)) particles_.position[i] += dt * particles_.velocity[i];
-    });
+    }
     mark_lost_particles();
     neighbours_.build(particles_.position, particles_.type);
   }

@@ -13,6 +13,7 @@
 #include "catalogue.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 #include "phase_timer.hpp"
 #include "probes.hpp"
 
@@ -120,6 +121,7 @@ class Simulation {
   std::vector<Vec3> start_position_;  // r^n while the formulation works at r*
   std::vector<Vec3> work_;            // viscous Laplacian, then pressure acceleration
   std::vector<double> lambda_;
+  ParticleShares number_density_shares_;
   std::vector<std::string> warnings_;
 };
 

@@ -4,38 +4,32 @@
 
 namespace mps {
 
-namespace {
-using Scalar = Eigen::Matrix<double, 1, 1>;
-}  // namespace
-
 void velocity_divergence(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                          const OperatorScale& scale, const std::vector<Vec3>& velocity,
-                         std::vector<double>& divergence) {
-  thread_local std::vector<Scalar> sums;
+                         std::vector<double>& divergence, ParticleShares& shares) {
   pair_gradient_sum(
       particles, neighbours, kernel, scale, [&](long i) { return particles.carries_pressure(i); },
-      [&](long i, int j, const Vec3& rij) { return Scalar((velocity[j] - velocity[i]).dot(rij)); }, sums);
-  divergence.resize(sums.size());
-  for (std::size_t i = 0; i < sums.size(); ++i) divergence[i] = sums[i](0);
+      [&](long i, int j, const Vec3& rij) { return (velocity[j] - velocity[i]).dot(rij); }, divergence, shares);
 }
 
 void velocity_gradient(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                        const OperatorScale& scale, const std::vector<Vec3>& velocity,
-                       std::vector<Mat3>& gradient) {
+                       std::vector<Mat3>& gradient, ParticleShares& shares) {
   pair_gradient_sum(
       particles, neighbours, kernel, scale, [&](long i) { return particles.is_fluid(i); },
       [&](long i, int j, const Vec3& rij) -> Mat3 { return (velocity[j] - velocity[i]) * rij.transpose(); },
-      gradient);
+      gradient, shares);
 }
 
 void tensor_divergence(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-                       const OperatorScale& scale, const std::vector<Mat3>& tensor, std::vector<Vec3>& divergence) {
+                       const OperatorScale& scale, const std::vector<Mat3>& tensor, std::vector<Vec3>& divergence,
+                       ParticleShares& shares) {
   pair_gradient_sum(
       particles, neighbours, kernel, scale, [&](long i) { return particles.is_fluid(i); },
       [&](long i, int j, const Vec3& rij) -> Vec3 {
         return particles.is_fluid(j) ? Vec3((tensor[j] - tensor[i]) * rij) : Vec3::Zero();
       },
-      divergence);
+      divergence, shares);
 }
 
 }  // namespace mps

@@ -10,7 +10,7 @@ void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSear
                                  const OperatorScale& scale, WeightOf weight_of, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
   laplacian.resize(n);  // each element written below, by the thread that reads it next
-  for_each_particle(neighbours.fluid_shares(), n, [&](long i) {
+  for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {
       laplacian[i] = Vec3::Zero();
       return;

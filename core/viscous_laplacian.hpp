@@ -7,6 +7,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -31,6 +32,8 @@ class PairSumLaplacian : public ViscousLaplacian {
   void sum_pairs(const Particles& particles, const NeighbourSearch& neighbours, const OperatorScale& scale,
                  WeightOf weight_of, std::vector<Vec3>& laplacian) const;
   double factor_ = 0.0;
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_;
 };
 
 // Eq. 14, Koshizuka & Oka (1996): (2d/(lambda n0)) sum_j (u_j - u_i) w_ij, exact for

@@ -1,6 +1,5 @@
 #include "wall_pressure.hpp"
 
-#include "loop_schedule.hpp"
 
 namespace mps {
 
@@ -10,9 +9,8 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
   extrapolated_.resize(n);  // the walls' elements written below, by the thread that reads them next
   const PairWeights weight = neighbours.weights(kernel, scale.re);
   // Two passes: every wall value is made from the fluid's pressure alone, none from another wall's.
-#pragma omp parallel for schedule(runtime)
-  for (long i = 0; i < n; ++i) {
-    if (particles.type[i] != ParticleType::wall) continue;
+  for_each_particle(shares_, n, [&](long i) {
+    if (particles.type[i] != ParticleType::wall) return;
     double weights = 0.0, sum = 0.0;
     for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
       const int j = neighbours.neighbour(k);
@@ -22,7 +20,7 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
       sum += w * (particles.pressure[j] + density * gravity.dot(particles.position[i] - particles.position[j]));
     }
     extrapolated_[i] = weights > 0.0 ? sum / weights : 0.0;
-  }
+  });
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     if (particles.type[i] == ParticleType::wall) particles.pressure[i] = extrapolated_[i];

@@ -11,6 +11,7 @@
 #include "kernel.hpp"
 #include "neighbour_search.hpp"
 #include "operator_scale.hpp"
+#include "particle_shares.hpp"
 
 namespace mps {
 
@@ -46,6 +47,8 @@ class WallPressureHydrostatic final : public WallPressure {
  private:
   bool in_poisson_;
   mutable std::vector<double> extrapolated_;
+  // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
+  mutable ParticleShares shares_;
 };
 
 }  // namespace mps

@@ -135,10 +135,11 @@ TEST_P(GradientForms, DivergenceAndVelocityGradientAreExactOnLinearFields) {
   for (std::size_t i = 0; i < block.particles.size(); ++i) block.particles.velocity[i] = A * block.particles.position[i];
   std::vector<double> div;
   std::vector<mps::Mat3> grad;
+  mps::ParticleShares shares;
   mps::velocity_divergence(block.particles, block.neighbours, block.kernel, block.scale(kRe),
-                           block.particles.velocity, div);
+                           block.particles.velocity, div, shares);
   mps::velocity_gradient(block.particles, block.neighbours, block.kernel, block.scale(kRe),
-                         block.particles.velocity, grad);
+                         block.particles.velocity, grad, shares);
   int checked = 0;
   for (std::size_t i = 0; i < block.particles.size(); ++i) {
     if (!block.interior(i, kRe)) continue;
