@@ -11,9 +11,10 @@
 namespace mps {
 
 namespace {
-// Enough blocks that a thread that finishes early takes more, few enough that the room each region
-// keeps (64 pairs) stays small.
-constexpr std::size_t kBlocksPerThread = 8;
+// Enough blocks that a thread that finishes early takes more, and that the runs of blocks of the
+// threads can be balanced to a few per cent, few enough that the room each region keeps (64 pairs)
+// stays small.
+constexpr std::size_t kBlocksPerThread = 32;
 }  // namespace
 
 void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, double radius,
@@ -135,12 +136,15 @@ void NeighbourSearch::store_weights(std::size_t first, const std::vector<double>
 
 // Blocks of particles, one per region: contiguous, so that each block's pairs stay in index order.
 // Shared among the threads as the particle loops are (loop_schedule.hpp): in contiguous runs of
-// blocks where those are static, so that a particle's pairs are written by the thread that reads
-// them; else taken one by one as threads finish.
+// blocks where those are static, each run moved toward equal time from build to build
+// (particle_shares.hpp: the pairs lie denser in some parts of the particle order than in others), so
+// that most of a particle's pairs are written by the thread that reads them; else taken one by one
+// as threads finish. Which thread fills a block does not change its pairs.
 bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
   const long n = static_cast<long>(position.size());
   const long blocks = static_cast<long>(used_.size());
   const bool in_runs = loops_share_statically();
+  if (in_runs) block_shares_.rebalance(blocks, omp_get_max_threads());
   bool fits = true;
 #pragma omp parallel reduction(&& : fits)
   {
@@ -170,8 +174,11 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
       fits = fits && k <= limit;
     };
     if (in_runs) {
-#pragma omp for schedule(static)
-      for (long t = 0; t < blocks; ++t) fill_block(t);
+      const int t = omp_get_thread_num(), team = omp_get_num_threads();
+      const auto [first, last] = block_shares_.range(t, team, blocks);
+      const double start = omp_get_wtime();
+      for (long b = first; b < last; ++b) fill_block(b);
+      block_shares_.add_time(t, team, blocks, omp_get_wtime() - start);
     } else {
 #pragma omp for schedule(dynamic, 1)
       for (long t = 0; t < blocks; ++t) fill_block(t);

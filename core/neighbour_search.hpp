@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "kernel.hpp"
+#include "particle_shares.hpp"
 #include "particles.hpp"
 #include "uninitialised_allocator.hpp"
 
@@ -67,6 +68,7 @@ class NeighbourSearch {
   std::vector<std::size_t> begin_, end_;
   std::vector<std::size_t> region_;  // block t writes pairs region_[t] .. region_[t + 1] - 1
   std::vector<std::size_t> used_;    // pairs each region needed in the last fill
+  ParticleShares block_shares_;      // the threads' runs of blocks (fill_regions)
   std::vector<int> index_;
   const Kernel* kernel_ = nullptr;
   std::vector<double> weight_radius_;
