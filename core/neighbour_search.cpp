@@ -174,11 +174,9 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
       fits = fits && k <= limit;
     };
     if (in_runs) {
-      const int t = omp_get_thread_num(), team = omp_get_num_threads();
-      const auto [first, last] = block_shares_.range(t, team, blocks);
-      const double start = omp_get_wtime();
-      for (long b = first; b < last; ++b) fill_block(b);
-      block_shares_.add_time(t, team, blocks, omp_get_wtime() - start);
+      block_shares_.run_own_range(blocks, [&](long first, long last) {
+        for (long b = first; b < last; ++b) fill_block(b);
+      });
     } else {
 #pragma omp for schedule(dynamic, 1)
       for (long t = 0; t < blocks; ++t) fill_block(t);

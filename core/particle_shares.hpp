@@ -30,6 +30,16 @@ class ParticleShares {
   // [first, last) of thread t of a team of `threads` over [0, n): its range when n and the team are
   // those of the last rebalance, else an equal share (a team of another size, as a nested one).
   std::pair<long, long> range(int t, int threads, long n) const;
+  // Called by each thread of a team: body(first, last) over the thread's range of [0, n), timed
+  // (add_time).
+  template <typename Body>
+  void run_own_range(long n, Body body) const {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const auto [first, last] = range(t, team, n);
+    const double start = omp_get_wtime();
+    body(first, last);
+    add_time(t, team, n, omp_get_wtime() - start);
+  }
   // Thread t of a team of `threads` spent `seconds` on its range of a loop over [0, n) (read by the
   // next rebalance; not counted where range() gave an equal share).
   void add_time(int t, int threads, long n, double seconds) const {
@@ -57,13 +67,9 @@ void for_each_particle(ParticleShares& shares, long n, Visit visit) {
   if (loops_share_statically()) {
     shares.rebalance(n, omp_get_max_threads());
 #pragma omp parallel
-    {
-      const int t = omp_get_thread_num(), team = omp_get_num_threads();
-      const auto [first, last] = shares.range(t, team, n);
-      const double start = omp_get_wtime();
+    shares.run_own_range(n, [&](long first, long last) {
       for (long i = first; i < last; ++i) visit(i);
-      shares.add_time(t, team, n, omp_get_wtime() - start);
-    }
+    });
   } else {
 #pragma omp parallel for schedule(runtime)
     for (long i = 0; i < n; ++i) visit(i);
