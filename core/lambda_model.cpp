@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-
 namespace mps {
 
 void LambdaStandard::compute(const Particles& particles, const NeighbourSearch&, const Kernel&,

@@ -13,6 +13,7 @@
 
 namespace mps {
 
+// 0 as a double or as an Eigen fixed-size vector or matrix: the sum's start.
 template <typename Result>
 Result zero_sum() {
   if constexpr (std::is_arithmetic_v<Result>) {

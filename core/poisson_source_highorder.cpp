@@ -1,6 +1,5 @@
 #include "poisson_source_highorder.hpp"
 
-
 namespace mps {
 
 void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vector<double>& source) const {

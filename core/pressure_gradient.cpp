@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 
-
 namespace mps {
 
 namespace {

@@ -1,6 +1,5 @@
 #include "wall_pressure.hpp"
 
-
 namespace mps {
 
 void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
