@@ -8,7 +8,7 @@ namespace mps {
 
 void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
-  change_.resize(n);  // each element written below, by the thread that reads it next
+  change_.resize(n);  // each element written below, on the threads (no serial fill first)
   // Positions at r^n are tested where the step takes them; the search at r^n holds every pair that
   // can meet within `distance` there while each moves less than (re - distance)/2: a Courant
   // number below 0.8 at re = 2.1 l0.

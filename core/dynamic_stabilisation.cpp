@@ -14,7 +14,7 @@ double share(ParticleType partner) { return partner == ParticleType::lost ? 0.0 
 
 void DynamicStabilisation::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {
   const long n = static_cast<long>(particles.size());
-  change_.resize(n);  // each element written below, by the thread that reads it next
+  change_.resize(n);  // each element written below, on the threads (no serial fill first)
   // All changes from the positions at r^{n+1} before any particle moves (pairwise antisymmetric).
   for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {

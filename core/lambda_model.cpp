@@ -16,7 +16,7 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
   // A guard, not physics: lambda* must stay positive for the matrix to stay definite.
   constexpr double kSmallestFraction = 0.1;
   const long n = static_cast<long>(particles.size());
-  lambda.resize(n);  // each element written below, by the thread that reads it next
+  lambda.resize(n);  // each element written below, on the threads (no serial fill first)
   const PairWeights weight = neighbours.weights(kernel, scale.re);
   for_each_particle(shares_, n, [&](long i) {
     lambda[i] = scale.lambda;

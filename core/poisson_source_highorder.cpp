@@ -9,7 +9,7 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
   const std::vector<Vec3>& u = context.velocity;
   const double factor = -context.density / (scale.n0 * context.dt);
   const long n = static_cast<long>(p.size());
-  source.resize(n);  // each element written below, by the thread that reads it next
+  source.resize(n);  // each element written below, on the threads (no serial fill first)
   for_each_particle(shares_, n, [&](long i) {
     if (!p.carries_pressure(i)) {
       source[i] = 0.0;

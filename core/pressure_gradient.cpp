@@ -54,7 +54,7 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
   const auto minimum = [&](long i) { return Form::kUsesMinimum ? pmin_[i] : 0.0; };
   const long n = static_cast<long>(particles.size());
   const double factor = -static_cast<double>(particles.dimension) / (scale.n0 * density);
-  acceleration.resize(n);  // each element written below, by the thread that reads it next
+  acceleration.resize(n);  // each element written below, on the threads (no serial fill first)
   const PairWeights weight = neighbours.weights(kernel, scale.re);
   for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {

@@ -9,7 +9,7 @@ template <typename WeightOf>
 void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSearch& neighbours,
                                  const OperatorScale& scale, WeightOf weight_of, std::vector<Vec3>& laplacian) const {
   const long n = static_cast<long>(particles.size());
-  laplacian.resize(n);  // each element written below, by the thread that reads it next
+  laplacian.resize(n);  // each element written below, on the threads (no serial fill first)
   for_each_particle(shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) {
       laplacian[i] = Vec3::Zero();

@@ -5,7 +5,7 @@ namespace mps {
 void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
                                     const OperatorScale& scale, double density, const Vec3& gravity) const {
   const long n = static_cast<long>(particles.size());
-  extrapolated_.resize(n);  // the walls' elements written below, by the thread that reads them next
+  extrapolated_.resize(n);  // the walls' elements written below, on the threads (no serial fill first)
   const PairWeights weight = neighbours.weights(kernel, scale.re);
   // Two passes: every wall value is made from the fluid's pressure alone, none from another wall's.
   for_each_particle(shares_, n, [&](long i) {
