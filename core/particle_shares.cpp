@@ -13,7 +13,6 @@ void ParticleShares::rebalance(long n, int threads) {
     measured = measured && busy_[t].seconds > 0.0;
   }
   if (!measured) {
-    size_ = n;
     bound_.resize(static_cast<std::size_t>(threads) + 1);
     for (int t = 0; t <= threads; ++t) bound_[t] = n * t / threads;
   } else {

@@ -6,8 +6,8 @@
 // one part (a tank's lattice numbered along x with the column at one end: at l0 0.012 the first
 // half holds 56 % of the fluid, and the wall rows under the surge lie in the second). On equal
 // shares the other thread waits at the end of each loop; one set for all loops evens out their sum
-// but not each loop. The ranges of different loops differ by a few per cent of the particles, so
-// most particles stay on one thread from loop to loop, their fields in that core's cache. Which
+// but not each loop. The ranges of different loops differ only near their bounds, so most
+// particles stay on one thread from loop to loop, their fields in that core's cache. Which
 // thread computes a particle never changes how (each result is the particle's own), so the results
 // do not depend on the shares.
 #pragma once
@@ -51,11 +51,10 @@ class ParticleShares {
     double seconds = 0.0;
   };
   bool balanced_for(int threads, long n) const {
-    return n == size_ && threads + 1 == static_cast<int>(bound_.size());
+    return n == bound_.back() && threads + 1 == static_cast<int>(bound_.size());
   }
 
-  long size_ = 0;
-  std::vector<long> bound_{0, 0};  // thread t's range: bound_[t] .. bound_[t + 1]
+  std::vector<long> bound_{0, 0};  // thread t's range: bound_[t] .. bound_[t + 1]; bound_.back() = n
   mutable std::vector<Clock> busy_ = std::vector<Clock>(1);
 };
 
