@@ -67,31 +67,38 @@ void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std:
 }
 
 namespace {
-// A(order, order) in the new numbering local[order[k]] = k (local[c] < 0: c left out), rows sorted in
-// each column; only the upper triangle where `upper` (SimplicialLDLT<Upper> reads it without a copy).
-Eigen::SparseMatrix<double> submatrix(const Eigen::SparseMatrix<double>& a, const std::vector<int>& order,
-                                      int size, const std::vector<int>& local, bool upper) {
+// The upper triangle of A(order, order) in the new numbering local[order[k]] = k (local[c] < 0: c
+// left out), rows sorted in each column: what SimplicialLDLT<Upper> reads without a copy, and
+// AMD through selfadjointView. Written straight into the result's arrays, sized once for all the
+// entries of the chosen columns: it runs for every domain at every step, where growing vectors
+// and copying them took longer than the entries' own work.
+Eigen::SparseMatrix<double> upper_submatrix(const Eigen::SparseMatrix<double>& a, const std::vector<int>& order,
+                                            int size, const std::vector<int>& local) {
+  const int* outer = a.outerIndexPtr();
+  long room = 0;
+  for (int k = 0; k < size; ++k) room += outer[order[k] + 1] - outer[order[k]];
   Eigen::SparseMatrix<double> b(size, size);
-  std::vector<std::pair<int, double>> column;
-  std::vector<int> inner;
-  std::vector<double> values;
+  b.resizeNonZeros(room);
+  int* inner = b.innerIndexPtr();
+  double* values = b.valuePtr();
+  int kept = 0;
   b.outerIndexPtr()[0] = 0;
   for (int k = 0; k < size; ++k) {
-    column.clear();
+    const int first = kept;
     for (Eigen::SparseMatrix<double>::InnerIterator it(a, order[k]); it; ++it) {
       const int row = local[it.row()];
-      if (row >= 0 && row < size && (!upper || row <= k)) column.emplace_back(row, it.value());
+      if (row < 0 || row > k) continue;
+      int at = kept++;  // insertion into the column's sorted rows (a dozen at most in 2D)
+      for (; at > first && inner[at - 1] > row; --at) {
+        inner[at] = inner[at - 1];
+        values[at] = values[at - 1];
+      }
+      inner[at] = row;
+      values[at] = it.value();
     }
-    std::sort(column.begin(), column.end());
-    for (const auto& [row, value] : column) {
-      inner.push_back(row);
-      values.push_back(value);
-    }
-    b.outerIndexPtr()[k + 1] = static_cast<int>(inner.size());
+    b.outerIndexPtr()[k + 1] = kept;
   }
-  b.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(inner.begin(), inner.end(), b.innerIndexPtr());
-  std::copy(values.begin(), values.end(), b.valuePtr());
+  b.resizeNonZeros(kept);
   return b;
 }
 }  // namespace
@@ -100,14 +107,15 @@ Eigen::SparseMatrix<double> submatrix(const Eigen::SparseMatrix<double>& a, cons
 bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& a, Domain& domain,
                                              std::vector<int>& local) const {
   const int size = domain.size, s = separator_size(), m = size + s;
-  // D_t in AMD order (of A_tt; of A itself when the domain is all of it).
+  // D_t in AMD order (of A_tt; of A itself when the domain is all of it), from the upper triangle:
+  // on a general matrix Eigen's AMD first forms the pattern of A + A^T (a transpose and a sum).
   if (size > 0) {
     for (int k = 0; k < size; ++k) local[domain.order[k]] = k;
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
     if (size == a.rows()) {
-      Eigen::AMDOrdering<int>()(a, inverse);
+      Eigen::AMDOrdering<int>()(a.selfadjointView<Eigen::Upper>(), inverse);
     } else {
-      Eigen::AMDOrdering<int>()(submatrix(a, domain.order, size, local, false), inverse);
+      Eigen::AMDOrdering<int>()(upper_submatrix(a, domain.order, size, local).selfadjointView<Eigen::Upper>(), inverse);
     }
     const std::vector<int> members = domain.order;
     for (int k = 0; k < size; ++k) domain.order[k] = members[inverse.indices()[k]];
@@ -115,7 +123,7 @@ bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& 
   domain.order.resize(size);
   domain.order.insert(domain.order.end(), separator_.begin(), separator_.end());
   for (int k = 0; k < m; ++k) local[domain.order[k]] = k;
-  const Eigen::SparseMatrix<double> b = submatrix(a, domain.order, m, local, true);
+  const Eigen::SparseMatrix<double> b = upper_submatrix(a, domain.order, m, local);
   domain.factor.analyzePattern(b);
   domain.factor.factorize(b);  // reads b's upper triangle in place (compute() would copy it)
   for (const int c : domain.order) local[c] = -1;

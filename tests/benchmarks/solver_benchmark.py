@@ -9,7 +9,11 @@ configuration runs N times, the thread counts taking turns so that they see the 
 the table gives the fastest run of each (the one least slowed by other jobs: other work can only
 slow a run down) with the range of all N. With --independent-pair each round also runs two one-thread
 copies at once: their summed rate over the fastest one-thread run is the 2-thread speedup that work
-sharing nothing but the machine gets, the ceiling to read the solver's speedup against.
+sharing nothing but the machine gets, the ceiling to read the solver's speedup against. Before each
+round the time for a cache line to go from one core to the other and back is measured
+(build/bin/core_round_trip, beside the mps given): on this virtual machine it is about 110 ns or
+about 400 ns depending on where the host puts the two virtual CPUs, and a small case's 2-thread
+speedup follows it (README, "Where the two-thread speedup goes").
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
@@ -103,10 +107,27 @@ def run_independent_pair(case, preset, l0, dt, end):
         return sum(summary_of(out)["particle_steps_per_second"] for out in (first, second))
 
 
+def core_round_trip_ns():
+    """The core-to-core round trip of a cache line (core_round_trip.cpp), or None without the tool."""
+    tool = os.path.join(os.path.dirname(args.mps), "core_round_trip")
+    if not os.access(tool, os.X_OK):
+        return None
+    result = subprocess.run([tool], capture_output=True, text=True)
+    return float(result.stdout) if result.returncode == 0 else None
+
+
 def baseline_rss():
     """Peak memory of the program doing nothing (its libraries): subtracted to give memory per particle."""
     _, rss = peak_rss_bytes([args.mps, "list"], dict(os.environ))
     return rss
+
+
+def span(values):
+    """min-max of the measured values ("" where none was measured)."""
+    known = [v for v in values if v is not None]
+    if not known:
+        return ""
+    return f"{min(known):.0f}" if min(known) == max(known) else f"{min(known):.0f}-{max(known):.0f}"
 
 
 runs = []
@@ -124,7 +145,8 @@ print(f"mps: {args.mps}; overrides: {' '.join(args.set) or '(none)'}; huge pages
       f"load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
       f"of `mps list`) / particles\n")
 header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "range of runs",
-          "cost vs coarsest", "speedup 2/1", "two 1-thread runs at once / one", "solver its mean / max", "solve [ms/step]", "bytes/particle"] + \
+          "cost vs coarsest", "speedup 2/1", "two 1-thread runs at once / one", "solver its mean / max", "solve [ms/step]", "bytes/particle",
+          "core round trip [ns]"] + \
          [f"{p} [s]" for p in PHASES]
 print("| " + " | ".join(header) + " |")
 print("|" + "---|" * len(header))
@@ -134,7 +156,9 @@ thread_counts = [int(t) for t in args.threads.split(",")]
 for case, preset, l0, dt, end in runs:
     tries = {threads: [] for threads in thread_counts}
     pair_rates = []
+    round_trips = []
     for _ in range(args.repeat):
+        round_trips.append(core_round_trip_ns())
         for threads in thread_counts:
             tries[threads].append(run(case, preset, l0, dt, end, threads))
         if args.independent_pair:
@@ -159,7 +183,7 @@ for case, preset, l0, dt, end in runs:
                  f"{min(rates):.3g}-{max(rates):.3g}", f"{cost / cost_of_coarsest[key]:.2f}", speedup, ceiling,
                  f"{its['mean']:.1f} / {its['max']}",
                  f"{1e3 * s['phases_s'].get('pressure_solve', 0.0) / max(s['steps'], 1):.2f}",
-                 f"{(rss - base) / n:.0f}"] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
+                 f"{(rss - base) / n:.0f}", span(round_trips)] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
         print("| " + " | ".join(cells) + " |", flush=True)
 with open("/proc/loadavg") as f:
     print(f"\nload average after: {' '.join(f.read().split()[:3])}")
