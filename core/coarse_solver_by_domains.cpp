@@ -88,7 +88,7 @@ Eigen::SparseMatrix<double> upper_submatrix(const Eigen::SparseMatrix<double>& a
     for (Eigen::SparseMatrix<double>::InnerIterator it(a, order[k]); it; ++it) {
       const int row = local[it.row()];
       if (row < 0 || row > k) continue;
-      int at = kept++;  // insertion into the column's sorted rows (a dozen at most in 2D)
+      int at = kept++;  // insertion into the column's sorted rows (a coarse column is short)
       for (; at > first && inner[at - 1] > row; --at) {
         inner[at] = inner[at - 1];
         values[at] = values[at - 1];
