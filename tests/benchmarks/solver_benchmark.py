@@ -11,7 +11,7 @@ slow a run down) with the range of all N. With --independent-pair each round als
 copies at once: their summed rate over the fastest one-thread run is the 2-thread speedup that work
 sharing nothing but the machine gets, the ceiling to read the solver's speedup against. Before each
 round the time for a cache line to go from one core to the other and back is measured
-(build/bin/core_round_trip, beside the mps given): on this virtual machine it is about 110 ns or
+(build/bin/core_round_trip, beside the mps given): on this virtual machine it is about 100 ns or
 about 400 ns depending on where the host puts the two virtual CPUs, and a small case's 2-thread
 speedup follows it (README, "Where the two-thread speedup goes").
 
