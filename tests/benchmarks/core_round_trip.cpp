@@ -25,11 +25,11 @@ constexpr int kTrials = 7;
 
 alignas(64) std::atomic<long> ball{0};  // odd: the first thread threw it last; even: the second
 
-void pin_to(int cpu) {
+bool pin(pthread_t thread, int cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);
   CPU_SET(cpu, &set);
-  pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+  return pthread_setaffinity_np(thread, sizeof(set), &set) == 0;
 }
 
 std::vector<int> allowed_cpus() {
@@ -43,20 +43,20 @@ std::vector<int> allowed_cpus() {
   return cpus;
 }
 
+// The mean round trip of kTrips, or a negative number where a thread could not be pinned.
 double trial_ns(int first_cpu, int second_cpu) {
-  pin_to(first_cpu);
   ball.store(-1);
-  std::thread partner([second_cpu] {
-    pin_to(second_cpu);
-    ball.store(0, std::memory_order_release);  // on its CPU: the trips can start
+  std::thread partner([] {
+    while (ball.load(std::memory_order_acquire) < 0) {  // until both threads are pinned
+    }
     for (long i = 0; i < kTrips; ++i) {
       while (ball.load(std::memory_order_acquire) != 2 * i + 1) {
       }
       ball.store(2 * i + 2, std::memory_order_release);
     }
   });
-  while (ball.load(std::memory_order_acquire) != 0) {
-  }
+  const bool pinned = pin(partner.native_handle(), second_cpu) && pin(pthread_self(), first_cpu);
+  ball.store(0, std::memory_order_release);
   const auto start = std::chrono::steady_clock::now();
   for (long i = 0; i < kTrips; ++i) {
     ball.store(2 * i + 1, std::memory_order_release);
@@ -65,7 +65,7 @@ double trial_ns(int first_cpu, int second_cpu) {
   }
   const auto stop = std::chrono::steady_clock::now();
   partner.join();
-  return std::chrono::duration<double, std::nano>(stop - start).count() / kTrips;
+  return pinned ? std::chrono::duration<double, std::nano>(stop - start).count() / kTrips : -1.0;
 }
 
 }  // namespace
@@ -77,7 +77,13 @@ int main() {
     return 2;
   }
   std::vector<double> trials;
-  for (int t = 0; t < kTrials; ++t) trials.push_back(trial_ns(cpus[0], cpus[1]));
+  for (int t = 0; t < kTrials; ++t) {
+    trials.push_back(trial_ns(cpus[0], cpus[1]));
+    if (trials.back() < 0.0) {
+      std::fprintf(stderr, "core_round_trip: cpus %d and %d: a thread could not be pinned to them\n", cpus[0], cpus[1]);
+      return 2;
+    }
+  }
   std::nth_element(trials.begin(), trials.begin() + kTrials / 2, trials.end());
   std::printf("%.0f\n", trials[kTrials / 2]);
   return 0;
