@@ -25,9 +25,8 @@
 #pragma once
 #include <memory>
 
-#include "particle_shares.hpp"
-
 #include "linear_solver.hpp"
+#include "particle_shares.hpp"
 #include "poisson_source.hpp"
 #include "pressure_formulation.hpp"
 
