@@ -85,12 +85,16 @@ void NeighbourSearch::for_each_candidate(std::size_t i, const Vec3& xi, Visit vi
 // Counting sort of particles by cell, on the threads: thread t counts and places the contiguous block
 // t of particles, its slots in each cell after those of the blocks before it, so the particles of a
 // cell stay in index order (the order of a one-thread sort: the pair list is the same on any count).
+// The slots are numbered on the threads too, each over a contiguous range of cells after the
+// particles of the ranges before it: on one thread that pass read every block's counts, half of them
+// from the other core's cache.
 void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
   const long n = static_cast<long>(position.size());
   const long cells = static_cast<long>(cell_start_.size()) - 1;
   const long threads = omp_get_max_threads();
   particle_cell_.resize(static_cast<std::size_t>(n));
   block_slot_.resize(static_cast<std::size_t>(threads * cells));
+  std::vector<long> range_particles(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(static_cast<int>(threads))
   {
     const long t = omp_get_thread_num();
@@ -102,20 +106,29 @@ void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std
       if (particle_cell_[i] >= 0) ++slot[particle_cell_[i]];
     }
 #pragma omp barrier
+    const long cell_first = cells * t / threads, cell_last = cells * (t + 1) / threads;
+    long in_range = 0;
+    for (long c = cell_first; c < cell_last; ++c) {
+      for (long b = 0; b < threads; ++b) in_range += block_slot_[b * cells + c];
+    }
+    range_particles[t] = in_range;
+#pragma omp barrier
+    long next = 0;
+    for (long u = 0; u < t; ++u) next += range_particles[u];
+    for (long c = cell_first; c < cell_last; ++c) {
+      cell_start_[c] = next;
+      for (long b = 0; b < threads; ++b) {
+        const long count = block_slot_[b * cells + c];
+        block_slot_[b * cells + c] = next;
+        next += count;
+      }
+    }
+    if (t == threads - 1) cell_start_[cells] = next;
+#pragma omp barrier
 #pragma omp single
     {
-      long next = 0;
-      for (long c = 0; c < cells; ++c) {
-        cell_start_[c] = next;
-        for (long b = 0; b < threads; ++b) {
-          const long count = block_slot_[b * cells + c];
-          block_slot_[b * cells + c] = next;
-          next += count;
-        }
-      }
-      cell_start_[cells] = next;
-      cell_particles_.resize(static_cast<std::size_t>(next));
-      cell_position_.resize(static_cast<std::size_t>(next));
+      cell_particles_.resize(static_cast<std::size_t>(cell_start_[cells]));
+      cell_position_.resize(static_cast<std::size_t>(cell_start_[cells]));
     }
     for (long i = first; i < last; ++i) {
       if (particle_cell_[i] < 0) continue;

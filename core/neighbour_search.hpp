@@ -69,10 +69,12 @@ class NeighbourSearch {
   std::vector<std::size_t> region_;  // block t writes pairs region_[t] .. region_[t + 1] - 1
   std::vector<std::size_t> used_;    // pairs each region needed in the last fill
   ParticleShares block_shares_;      // the threads' runs of blocks (fill_regions)
-  std::vector<int> index_;
+  // The pairs and their weights, left unwritten when they grow (size_regions): the fill writes
+  // every pair on the threads, each touching the new pages of its own regions first.
+  UninitialisedVector<int> index_;
   const Kernel* kernel_ = nullptr;
   std::vector<double> weight_radius_;
-  std::vector<std::vector<double>> weight_;  // per cached radius, per pair
+  std::vector<UninitialisedVector<double>> weight_;  // per cached radius, per pair
 };
 
 // |x_j - x_i|: for a listed pair at the positions of the last build() or refresh(), sqrt of the

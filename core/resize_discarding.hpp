@@ -9,10 +9,10 @@ namespace mps {
 // v gets n elements of unspecified value, the caller writes them all. When n exceeds the capacity
 // the old block is freed first and the new one has room for n + spare elements (no doubling as in
 // push_back; a spare of a few per cent keeps a size that drifts up from reallocating every step).
-template <typename T>
-void resize_discarding(std::vector<T>& v, std::size_t n, std::size_t spare = 0) {
+template <typename T, typename Allocator>
+void resize_discarding(std::vector<T, Allocator>& v, std::size_t n, std::size_t spare = 0) {
   if (n > v.capacity()) {
-    std::vector<T>().swap(v);
+    std::vector<T, Allocator>().swap(v);
     v.reserve(n + spare);
   }
   v.resize(n);

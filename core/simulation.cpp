@@ -194,14 +194,18 @@ Vec3 Simulation::gravity() const {
 }
 
 void Simulation::mark_lost_particles() {
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
+  const long n = static_cast<long>(particles_.size());
+  long lost = 0;
+#pragma omp parallel for schedule(static) reduction(+ : lost)
+  for (long i = 0; i < n; ++i) {
     if (particles_.is_fluid(i) && !neighbours_.contains(particles_.position[i])) {
       particles_.type[i] = ParticleType::lost;
       particles_.velocity[i].setZero();
       particles_.pressure[i] = 0.0;
-      ++stats_.particles_lost;
+      ++lost;
     }
   }
+  stats_.particles_lost += lost;
 }
 
 namespace {
@@ -223,12 +227,16 @@ void Simulation::fail(const std::string& cause) const {
 // would be counted as lost, or reach the pressure solve and be reported as its divergence).
 template <typename Value>
 void Simulation::check_finite(const char* field, const std::vector<Value>& values, const char* phase) const {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (is_finite_value(values[i])) continue;
-    std::ostringstream why;
-    why << "NaN or Inf in field '" << field << "' of particle " << i << " after " << phase;
-    fail(why.str());
+  const long n = static_cast<long>(values.size());
+  long first = n;  // the lowest-numbered particle with a value that is not finite, on any thread count
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (long i = 0; i < n; ++i) {
+    if (!is_finite_value(values[i])) first = std::min(first, i);
   }
+  if (first == n) return;
+  std::ostringstream why;
+  why << "NaN or Inf in field '" << field << "' of particle " << first << " after " << phase;
+  fail(why.str());
 }
 
 void Simulation::step(double step_dt) {
