@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
 namespace mps {
@@ -50,7 +49,8 @@ void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std:
       }
     }
   }
-  if (static_cast<double>(separator_.size()) > 2.0 * std::sqrt(static_cast<double>(n))) {
+  const double s = static_cast<double>(separator_.size());
+  if (s * s * s > 4.0 * static_cast<double>(n) * static_cast<double>(n)) {  // the header's last paragraph
     separator_.clear();
     std::fill(slab.begin(), slab.end(), 0);
     domains = 1;

@@ -13,9 +13,13 @@
 // The result is that of one factorisation of A_c (to rounding), but the orderings, factorisations
 // and triangular solves of the domains run at the same time, each on 1/T of the unknowns. On one
 // thread there is one domain and no separator: Eigen's LDLT of A_c in AMD order.
-// A separator of more than 2 sqrt(n) unknowns (a cut through a 3D block: the dense Schur complement's
-// factorisation grows as s^3 while the domains save a part of a sparse one) falls back to one domain,
-// factorised on thread 0. In 2D the separator is a column of cells across the fluid.
+// The separator's dense Schur complement is factorised on one thread, in s^3/3 flops, while a sparse
+// factorisation of a 3D grid's n unknowns takes of order n^2 flops (2D: n^1.5): a cut with s^3 > 4 n^2
+// (more slabs than two through a 3D block) falls back to one domain, factorised on thread 0. In 2D
+// the separator is a column of cells across the fluid; a cut in two across a 3D box's longest extent
+// has s <= n^(2/3) and keeps its domains: on this 2-core machine two domains factorise 1.6-2.4x and
+// solve 1.5-2.5x faster than one on 3D blocks of 864 to 27,000 unknowns (build/bin/coarse_domains,
+// README "Two domains in 3D").
 #pragma once
 #include <Eigen/Dense>
 #include <Eigen/Sparse>

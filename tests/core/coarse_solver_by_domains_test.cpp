@@ -2,8 +2,8 @@
 // like the two-level preconditioner's coarse systems (9-point couplings, a positive diagonal shift
 // for the Dirichlet rows), cut into 1, 2 or 3 domains and solved by a team of 1 or 2 threads, it
 // gives Eigen's LDLT solution to rounding; the cut goes across the grid's long side (a separator of
-// one column of points), a cut whose separator would be larger than 2 sqrt(n) (a 3D block) falls
-// back to one domain, and a matrix that is not positive definite is refused.
+// one column of points; across a 3D block, a plane), a cut whose separator s has s^3 > 4 n^2 (three
+// slabs of a cube) falls back to one domain, and a matrix that is not positive definite is refused.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -12,44 +12,9 @@
 #include <vector>
 
 #include "coarse_solver_by_domains.hpp"
+#include "grid_operator.hpp"
 
 namespace {
-
-struct GridSystem {
-  Eigen::SparseMatrix<double> matrix;
-  std::vector<mps::Vec3> point;
-};
-
-// -1 to each of the (up to) 3^d - 1 neighbours on a grid of spacing 1, the diagonal their count
-// plus `shift`: symmetric, positive definite for shift > 0.
-GridSystem grid(int nx, int ny, int nz, double shift) {
-  GridSystem g;
-  const auto index = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int k = 0; k < nz; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        g.point.emplace_back(i, j, k);
-        int neighbours = 0;
-        for (int dk = -1; dk <= 1; ++dk) {
-          for (int dj = -1; dj <= 1; ++dj) {
-            for (int di = -1; di <= 1; ++di) {
-              const int a = i + di, b = j + dj, c = k + dk;
-              if ((di == 0 && dj == 0 && dk == 0) || a < 0 || b < 0 || c < 0 || a >= nx || b >= ny || c >= nz) continue;
-              entries.emplace_back(index(i, j, k), index(a, b, c), -1.0);
-              ++neighbours;
-            }
-          }
-        }
-        entries.emplace_back(index(i, j, k), index(i, j, k), neighbours + shift);
-      }
-    }
-  }
-  const int n = nx * ny * nz;
-  g.matrix.resize(n, n);
-  g.matrix.setFromTriplets(entries.begin(), entries.end());
-  return g;
-}
 
 // x from solve_in_team on `threads` threads, b handed in as one share per thread (b - c, c, ...).
 Eigen::VectorXd solve(const mps::CoarseSolverByDomains& solver, const Eigen::VectorXd& b, int threads) {
@@ -106,9 +71,18 @@ TEST(CoarseSolverByDomains, three_domains_on_a_team_of_two) {
   EXPECT_LT(relative_error(g, solver, 2), 1e-12);
 }
 
-TEST(CoarseSolverByDomains, a_separator_larger_than_twice_the_root_of_n_falls_back_to_one_domain) {
-  // A cut across x would separate a 12 x 12 plane: 144 > 2 sqrt(2016).
-  expect_one_exact_domain(grid(14, 12, 12, 0.05), 2, 2);
+TEST(CoarseSolverByDomains, a_3d_block_cut_in_two_keeps_its_domains_and_solves_exactly) {
+  const GridSystem g = grid(14, 12, 12, 0.05);
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 2));
+  EXPECT_EQ(solver.domain_count(), 2);
+  EXPECT_EQ(solver.separator_size(), 144);  // the plane x = 7: 144^3 < 4 x 2016^2
+  EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+}
+
+TEST(CoarseSolverByDomains, a_separator_with_a_cube_above_four_n_squared_falls_back_to_one_domain) {
+  // Three slabs of a 12^3 block: two planes of 144, 288^3 = 2.4e7 > 4 x 1728^2 = 1.2e7.
+  expect_one_exact_domain(grid(12, 12, 12, 0.05), 3, 2);
 }
 
 TEST(CoarseSolverByDomains, a_matrix_that_is_not_positive_definite_is_refused) {
