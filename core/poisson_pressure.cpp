@@ -7,6 +7,7 @@
 #include "errors.hpp"
 #include "particle_shares.hpp"
 #include "resize_discarding.hpp"
+#include "sort_row_entries.hpp"
 
 namespace mps {
 
@@ -117,7 +118,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
       if (hydrostatic_moment) rhs += a * context.density * context.gravity.dot(p.position[i] - p.position[j]);
     }
     entries.emplace_back(static_cast<int>(r), diagonal);
-    std::sort(entries.begin(), entries.end());
+    sort_row_entries(entries, row_entries_[omp_get_thread_num()].scratch);
     for (std::size_t e = 0; e < entries.size(); ++e) {
       columns[e] = entries[e].first;
       values[e] = entries[e].second;

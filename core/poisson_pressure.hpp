@@ -62,10 +62,11 @@ class PoissonPressure final : public PressureFormulation {
   std::vector<int> particle_of_row_;
   std::vector<double> source_values_;
   std::vector<Vec3> source_velocity_;  // u*, the walls' u_w + dt g (walls_continue_fluid)
-  // A row's entries before they are sorted, one list per thread (a cache line apart: each thread
-  // writes its list's size row after row).
+  // A row's entries before they are sorted, and the sort's scratch, per thread (a cache line apart:
+  // each thread writes its lists' sizes row after row).
   struct alignas(64) RowEntries {
     std::vector<std::pair<int, double>> list;
+    std::vector<std::pair<int, double>> scratch;
   };
   std::vector<RowEntries> row_entries_;
   ParticleShares row_shares_;
