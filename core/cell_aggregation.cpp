@@ -5,8 +5,8 @@
 
 namespace mps {
 
-// The bounding box and each row's cell on the threads; the numbering in order of first row, which
-// is sequential, reads only the cells (on one thread it was half of this function's time on two).
+// The bounding box and each row's cell (the divisions) on the threads; the numbering in order of
+// first row is sequential and reads only the cells.
 Aggregation aggregate_by_cells(const std::vector<Vec3>& position, const std::vector<int>& particle_of_row,
                                double cell_size) {
   Aggregation result;
