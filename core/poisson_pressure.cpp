@@ -7,7 +7,6 @@
 #include "errors.hpp"
 #include "particle_shares.hpp"
 #include "resize_discarding.hpp"
-#include "sort_row_entries.hpp"
 
 namespace mps {
 
@@ -101,7 +100,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
   for_each_particle(row_shares_, n, [&](long i) {
     const int r = row_of_[i];
     if (r < 0) return;
-    std::vector<std::pair<int, double>>& entries = row_entries_[omp_get_thread_num()].list;
+    std::vector<RowEntry>& entries = row_entries_[omp_get_thread_num()].list;
     int* columns = matrix_.innerIndexPtr() + row_length[r];
     double* values = matrix_.valuePtr() + row_length[r];
     entries.clear();

@@ -29,6 +29,7 @@
 #include "particle_shares.hpp"
 #include "poisson_source.hpp"
 #include "pressure_formulation.hpp"
+#include "sort_row_entries.hpp"
 
 namespace mps {
 
@@ -65,8 +66,8 @@ class PoissonPressure final : public PressureFormulation {
   // A row's entries before they are sorted, and the sort's scratch, per thread (a cache line apart:
   // each thread writes its lists' sizes row after row).
   struct alignas(64) RowEntries {
-    std::vector<std::pair<int, double>> list;
-    std::vector<std::pair<int, double>> scratch;
+    std::vector<RowEntry> list;
+    std::vector<RowEntry> scratch;
   };
   std::vector<RowEntries> row_entries_;
   ParticleShares row_shares_;
