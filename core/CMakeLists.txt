@@ -42,6 +42,7 @@ add_library(mps_core
   scene_builder.cpp
   simulation.cpp
   simulation_state.cpp
+  team_barrier.cpp
   time_step_limits.cpp
   turbulence_k_epsilon.cpp
   turbulence_sps_les.cpp

@@ -177,7 +177,8 @@ bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, cons
   return schur_.info() == Eigen::Success;
 }
 
-void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x) const {
+void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x,
+                                          TeamBarrier& barrier) const {
   const int threads = omp_get_num_threads(), t = omp_get_thread_num(), count = domain_count();
   const auto b = [&](int c) {
     double sum = shares[0][c];
@@ -192,7 +193,7 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
     domain.separator_sum.noalias() =
         domain.separator_factor.triangularView<Eigen::Lower>() * domain.work.tail(separator_size());
   }
-#pragma omp barrier
+  barrier.wait();
   // x_S = S^-1 (b_S - sum_t L_St u_t), on each thread that needs it: the same operations give the
   // same numbers on each, and there is no barrier to wait at before the domains go on.
   Eigen::VectorXd separator_solution(separator_size());

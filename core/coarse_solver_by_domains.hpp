@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "particles.hpp"
+#include "team_barrier.hpp"
 
 namespace mps {
 
@@ -37,8 +38,9 @@ class CoarseSolverByDomains {
   // is not positive definite (a pivot that is not positive).
   bool factorize(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains);
   // x = A^-1 b, b the sum of `shares` (one vector per thread of the team), by every thread of the
-  // enclosing team (any size: domain d goes to thread d mod T); x is whole when all threads return.
-  void solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x) const;
+  // enclosing team (any size: domain d goes to thread d mod T), which waits at `barrier`; x is whole
+  // when all threads return.
+  void solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x, TeamBarrier& barrier) const;
   int separator_size() const { return static_cast<int>(separator_.size()); }
   int domain_count() const { return static_cast<int>(domains_.size()); }
 

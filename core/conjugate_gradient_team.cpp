@@ -1,10 +1,13 @@
 #include "conjugate_gradient_team.hpp"
 
+#include "team_barrier.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace mps {
@@ -45,8 +48,12 @@ SolveStats conjugate_gradient_team(const SparseMatrix& a, const Eigen::VectorXd&
   // the next write.
   Shares rhs_norm2_shares(team), residual_norm2_shares(team), rz_shares(team), pq_shares(team);
   SolveStats stats;
+  std::optional<TeamBarrier> team_barrier;
 #pragma omp parallel num_threads(team)
   {
+#pragma omp single
+    team_barrier.emplace(omp_get_num_threads());  // published by the single's own barrier
+    TeamBarrier& barrier = *team_barrier;
     const int t = omp_get_thread_num();
     const std::vector<int> starts = m.block_starts(omp_get_num_threads());
     const int begin = starts[t], size = starts[t + 1] - starts[t];
@@ -54,7 +61,7 @@ SolveStats conjugate_gradient_team(const SparseMatrix& a, const Eigen::VectorXd&
     for (int i = begin; i < begin + size; ++i) residual[i] = b[i] - row_times(a, x, i);
     rhs_norm2_shares.set(t, b.segment(begin, size).squaredNorm());
     residual_norm2_shares.set(t, own(residual).squaredNorm());
-#pragma omp barrier
+    barrier.wait();
     const double rhs_norm2 = rhs_norm2_shares.sum();
     const double threshold = std::max(tolerance * tolerance * rhs_norm2, std::numeric_limits<double>::min());
     double residual_norm2 = residual_norm2_shares.sum();
@@ -63,28 +70,28 @@ SolveStats conjugate_gradient_team(const SparseMatrix& a, const Eigen::VectorXd&
       own(x).setZero();
       residual_norm2 = 0.0;
     } else if (residual_norm2 >= threshold) {
-      m.apply_in_team(residual, p, starts);  // the first search direction
+      m.apply_in_team(residual, p, starts, barrier);  // the first search direction
       rz_shares.set(t, own(residual).dot(own(p)));
-#pragma omp barrier
+      barrier.wait();
       double rz = rz_shares.sum();
       while (iterations < max_iterations) {
         for (int i = begin; i < begin + size; ++i) tmp[i] = row_times(a, p, i);
         pq_shares.set(t, own(p).dot(own(tmp)));
-#pragma omp barrier
+        barrier.wait();
         const double alpha = rz / pq_shares.sum();
         own(x) += alpha * own(p);
         own(residual) -= alpha * own(tmp);
         residual_norm2_shares.set(t, own(residual).squaredNorm());
-#pragma omp barrier
+        barrier.wait();
         residual_norm2 = residual_norm2_shares.sum();
         if (residual_norm2 < threshold) break;
-        m.apply_in_team(residual, z, starts);
+        m.apply_in_team(residual, z, starts, barrier);
         rz_shares.set(t, own(residual).dot(own(z)));
-#pragma omp barrier
+        barrier.wait();
         const double rz_old = rz;
         rz = rz_shares.sum();
         own(p) = own(z) + (rz / rz_old) * own(p);
-#pragma omp barrier  // the next product reads all of p
+        barrier.wait();  // the next product reads all of p
         ++iterations;
       }
     }

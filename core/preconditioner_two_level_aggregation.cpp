@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 namespace mps {
@@ -155,12 +156,17 @@ void TwoLevelAggregationPreconditioner::prepare_team(int threads) const {
 
 void TwoLevelAggregationPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
   prepare_team(omp_get_max_threads());  // a parallel region's team is at most that
+  std::optional<TeamBarrier> barrier;
 #pragma omp parallel
-  apply_in_team(r, z, block_starts(omp_get_num_threads()));
+  {
+#pragma omp single
+    barrier.emplace(omp_get_num_threads());
+    apply_in_team(r, z, block_starts(omp_get_num_threads()), *barrier);
+  }
 }
 
 void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z,
-                                                      const std::vector<int>& starts) const {
+                                                      const std::vector<int>& starts, TeamBarrier& barrier) const {
   const std::vector<int>& of_row = aggregation_.of_row;
   double* x = z.data();
   const double* before = before_sweep_.data();
@@ -174,7 +180,7 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
     x[i] = (r[i] - partial_row_product(values_, inner_, x, own, diagonal_[i])) * inverse_diagonal_[i];
     if (threads > 1) before_sweep_[i] = x[i];
   }
-#pragma omp barrier
+  barrier.wait();
   // After that sweep row i's residual is -sum a_ij z_j over the j it left out (j > i, and j in an
   // earlier block); restricted (R r) by each thread over its rows in increasing order, the threads'
   // shares added in thread order.
@@ -185,9 +191,9 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
     share[of_row[i]] -= partial_row_product(values_, inner_, x, outer_[i], own) +
                         partial_row_product(values_, inner_, x, diagonal_[i] + 1, outer_[i + 1]);
   }
-#pragma omp barrier
-  coarse_solver_.solve_in_team(coarse_shares_, coarse_correction_);
-#pragma omp barrier
+  barrier.wait();
+  coarse_solver_.solve_in_team(coarse_shares_, coarse_correction_, barrier);
+  barrier.wait();
   const double* correction = coarse_correction_.data();
   for (int i = begin; i < end; ++i) x[i] += correction[of_row[i]];
   // Backward sweep: the transpose of the forward one, which keeps the cycle symmetric; the other

@@ -42,6 +42,7 @@
 
 #include "cell_aggregation.hpp"
 #include "coarse_solver_by_domains.hpp"
+#include "team_barrier.hpp"
 
 namespace mps {
 
@@ -87,10 +88,11 @@ class TwoLevelAggregationPreconditioner {
   // The first rows of the blocks of T threads, and rows(): contiguous, about nnz(A) / T entries each.
   std::vector<int> block_starts(int threads) const;
   // z = M^-1 r by the threads of the enclosing OpenMP parallel region, all of which call it; thread
-  // t sweeps rows [starts[t], starts[t + 1]) (starts = block_starts(team size)) and reads r there only.
-  // prepare_team(T) first, outside the region, for a team of at most T threads.
+  // t sweeps rows [starts[t], starts[t + 1]) (starts = block_starts(team size)) and reads r there only;
+  // the team waits at `barrier`. prepare_team(T) first, outside the region, for a team of at most T threads.
   void prepare_team(int threads) const;
-  void apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z, const std::vector<int>& starts) const;
+  void apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z, const std::vector<int>& starts,
+                     TeamBarrier& barrier) const;
 
  private:
   void setup(int rows, const int* outer, const int* inner, const double* values);

@@ -8,3 +8,7 @@ add_executable(coarse_domains coarse_domains.cpp)
 target_include_directories(coarse_domains PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_link_libraries(coarse_domains PRIVATE mps_core)
 target_compile_options(coarse_domains PRIVATE -Wall -Wextra)
+
+add_executable(team_barrier_cost team_barrier_cost.cpp)
+target_link_libraries(team_barrier_cost PRIVATE mps_core)
+target_compile_options(team_barrier_cost PRIVATE -Wall -Wextra)

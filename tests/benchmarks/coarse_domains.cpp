@@ -46,9 +46,10 @@ Timing time_domains(const GridSystem& g, int domains) {
   const std::vector<std::vector<double>> shares(2, std::vector<double>(g.matrix.rows(), 0.5));
   Eigen::VectorXd x(g.matrix.rows());
   timing.solve_ms = fastest_ms(5, [&] {
+    mps::TeamBarrier barrier(2);
     for (int k = 0; k < 10; ++k) {
 #pragma omp parallel num_threads(2)
-      solver.solve_in_team(shares, x);
+      solver.solve_in_team(shares, x, barrier);
     }
   }) / 10.0;
   return timing;

@@ -27,8 +27,9 @@ Eigen::VectorXd solve(const mps::CoarseSolverByDomains& solver, const Eigen::Vec
     shares[0][c] = rest;
   }
   Eigen::VectorXd x = Eigen::VectorXd::Constant(b.size(), 1e300);  // every entry must be written
+  mps::TeamBarrier barrier(threads);
 #pragma omp parallel num_threads(threads)
-  solver.solve_in_team(shares, x);
+  solver.solve_in_team(shares, x, barrier);
   return x;
 }
 
