@@ -68,11 +68,10 @@ void PoissonPressure::assemble(const PressureContext& context) {
   const double compressibility = context.density * options_.compressibility / (context.dt * context.dt);
   const long rows = static_cast<long>(particle_of_row_.size());
   const long n = static_cast<long>(p.size());
-  // Both loops' work is each row's neighbours: one set of shares (row_shares_) for both.
 
   matrix_.resize(rows, rows);
   std::vector<int> row_length(rows + 1, 0);
-  for_each_particle(row_shares_, n, [&](long i) {
+  for_each_particle(count_shares_, n, [&](long i) {
     const int r = row_of_[i];
     if (r < 0) return;
     int count = 1;
@@ -97,7 +96,7 @@ void PoissonPressure::assemble(const PressureContext& context) {
 
   const PairWeights weight = nb.weights(context.kernel, lap.re);
   row_entries_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  for_each_particle(row_shares_, n, [&](long i) {
+  for_each_particle(fill_shares_, n, [&](long i) {
     const int r = row_of_[i];
     if (r < 0) return;
     std::vector<RowEntry>& entries = row_entries_[omp_get_thread_num()].list;

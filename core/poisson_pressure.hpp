@@ -70,7 +70,10 @@ class PoissonPressure final : public PressureFormulation {
     std::vector<RowEntry> scratch;
   };
   std::vector<RowEntries> row_entries_;
-  ParticleShares row_shares_;
+  // Each loop of assemble() its own shares: counting a row's entries and filling it weigh the
+  // rows differently (the fill also sorts and computes weights), so shares balanced on the two
+  // loops' sum left each loop's end waiting.
+  ParticleShares count_shares_, fill_shares_;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;
