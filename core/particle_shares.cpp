@@ -1,8 +1,22 @@
 #include "particle_shares.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mps {
+
+namespace {
+// Half the way from `bound` to `balanced`, to the nearest unit (a particle, or a block of them),
+// and one unit where balanced lies more than half a unit away: halfway steps truncated toward the
+// bound stopped up to two units short: for fill_regions' 64 blocks (neighbour_search.cpp) a few
+// per cent of its time (README "Shares that reach the balance").
+long halfway_step(long bound, double balanced) {
+  const double gap = balanced - static_cast<double>(bound);
+  const long step = std::lround(gap / 2.0);
+  if (step != 0 || std::abs(gap) <= 0.5) return step;
+  return gap > 0.0 ? 1 : -1;
+}
+}  // namespace
 
 void ParticleShares::rebalance(long n, int threads) {
   const bool same = balanced_for(threads, n);
@@ -17,16 +31,16 @@ void ParticleShares::rebalance(long n, int threads) {
     for (int t = 0; t <= threads; ++t) bound_[t] = n * t / threads;
   } else {
     // Bound t goes where the time before it would be t/T of the total.
-    std::vector<long> balanced(bound_);
+    std::vector<double> balanced(bound_.begin(), bound_.end());
     int u = 0;
     double before = 0.0;  // time of the ranges before range u
     for (int t = 1; t < threads; ++t) {
       const double target = total * t / threads;
       while (u + 1 < threads && before + busy_[u].seconds < target) before += busy_[u++].seconds;
       const double per_particle = busy_[u].seconds / static_cast<double>(bound_[u + 1] - bound_[u]);
-      balanced[t] = bound_[u] + static_cast<long>((target - before) / per_particle);
+      balanced[t] = static_cast<double>(bound_[u]) + (target - before) / per_particle;
     }
-    for (int t = 1; t < threads; ++t) bound_[t] = std::max(bound_[t - 1], (bound_[t] + balanced[t]) / 2);
+    for (int t = 1; t < threads; ++t) bound_[t] = std::max(bound_[t - 1], bound_[t] + halfway_step(bound_[t], balanced[t]));
   }
   busy_.assign(static_cast<std::size_t>(threads), Clock{});
 }

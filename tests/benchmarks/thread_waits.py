@@ -3,8 +3,8 @@ threads under `perf record` (linux-perf, the cpu-clock event: no hardware counte
 prints, from the samples:
 - each function's CPU samples on one thread against both threads' together: a ratio near 1 means
   the function's work costs the same split in two (no memory-bandwidth or cache contention);
-- the share of each thread's samples in libgomp (a thread waiting at a barrier or for the next
-  parallel region);
+- the share of each thread's samples in libgomp or mps::TeamBarrier (a thread waiting at a barrier
+  or for the next parallel region);
 - what the busy thread was running while the other waited (the serial parts and the imbalance of
   the parallel loops), the two threads' samples paired by time.
 When the work splits without loss (ratios near 1), the waits are what stands between the two-thread
@@ -76,7 +76,8 @@ def record(threads, work):
 
 
 def waiting(sample):
-    return "libgomp" in sample[3]
+    """In libgomp, or at the conjugate gradient's own barrier (core/team_barrier.hpp)."""
+    return "libgomp" in sample[3] or sample[2].startswith("mps::TeamBarrier::")
 
 
 def short(symbol):
@@ -122,8 +123,8 @@ table(f"CPU samples by function: one thread | two threads together | ratio (l0 {
       [f"{work1[f]:7d} | {work2[f]:7d} | {work2[f] / work1[f]:5.2f}  {short(f)}" for f, _ in work1.most_common(args.top)])
 total_work1, total_work2 = sum(work1.values()), sum(work2.values())
 waits = sum(1 for s in two if waiting(s))
-print(f"  all: {total_work1} | {total_work2} | {total_work2 / total_work1:.2f} (samples outside libgomp)")
-table("Samples in libgomp (waiting), by thread",
+print(f"  all: {total_work1} | {total_work2} | {total_work2 / total_work1:.2f} (samples outside libgomp and TeamBarrier)")
+table("Samples waiting (libgomp, TeamBarrier), by thread",
       [f"thread {i}: {sum(1 for s in by_thread[t] if waiting(s)) / len(by_thread[t]):5.1%} of its {len(by_thread[t])}"
        for i, t in enumerate(threads)])
 

@@ -10,6 +10,27 @@
 
 namespace {
 
+// The time of particles [first, last) where those below `cut` cost `below` each, the others `above`.
+double two_rate_cost(long first, long last, long cut, double below, double above) {
+  double sum = 0.0;
+  for (long i = first; i < last; ++i) sum += i < cut ? below : above;
+  return sum;
+}
+
+// `runs` rebalances of n particles on `threads`, each given the time its ranges would take at the
+// two rates; then one more, whose shares the caller reads.
+void balance_two_rates(mps::ParticleShares& shares, long n, int threads, int runs, long cut, double below,
+                       double above) {
+  for (int run = 0; run < runs; ++run) {
+    shares.rebalance(n, threads);
+    for (int t = 0; t < threads; ++t) {
+      const auto [first, last] = shares.range(t, threads, n);
+      shares.add_time(t, threads, n, two_rate_cost(first, last, cut, below, above));
+    }
+  }
+  shares.rebalance(n, threads);
+}
+
 TEST(ParticleShares, EqualNumbersBeforeAnyTimeIsMeasured) {
   mps::ParticleShares shares;
   shares.rebalance(101, 2);
@@ -18,16 +39,26 @@ TEST(ParticleShares, EqualNumbersBeforeAnyTimeIsMeasured) {
 }
 
 // Bounds 0 | 50 | 100, thread 0 three times as long: equal time lies where 2 of its 3 s are spent,
-// a third of the way from 50 down (particle 33, its 3 s spread evenly over 50 particles), and the
-// bound moves halfway there: (50 + 33) / 2 = 41.
+// a third of the way from 50 down (particle 33.3, its 3 s spread evenly over 50 particles), and the
+// bound moves halfway there, to the nearest particle: (50 + 33.3) / 2 = 41.7, so 42.
 TEST(ParticleShares, MovesHalfwayTowardEqualTime) {
   mps::ParticleShares shares;
   shares.rebalance(100, 2);
   shares.add_time(0, 2, 100, 3.0);
   shares.add_time(1, 2, 100, 1.0);
   shares.rebalance(100, 2);
-  EXPECT_EQ(shares.range(0, 2, 100), std::make_pair(0L, 41L));
-  EXPECT_EQ(shares.range(1, 2, 100), std::make_pair(41L, 100L));
+  EXPECT_EQ(shares.range(0, 2, 100), std::make_pair(0L, 42L));
+  EXPECT_EQ(shares.range(1, 2, 100), std::make_pair(42L, 100L));
+}
+
+// Coarse units, as fill_regions' 64 blocks: units below 32 cost 1, the others 1.13, so equal time
+// (34.08 of 68.16) lies at unit 33.84. From 32, halfway steps truncated toward the bound stopped
+// at once (32 + 1.84 / 2 truncated is 32, 12 % apart); the bound must reach the unit nearest the
+// cut, 34 (34.26 against 33.90).
+TEST(ParticleShares, ReachesTheUnitNearestTheEqualWorkCut) {
+  mps::ParticleShares shares;
+  balance_two_rates(shares, 64, 2, 10, 32, 1.0, 1.13);
+  EXPECT_EQ(shares.range(0, 2, 64).second, 34);
 }
 
 // Particles below 500 cost 3, the others 1 (total 2000): on two threads the equal-work cut is at
@@ -35,21 +66,9 @@ TEST(ParticleShares, MovesHalfwayTowardEqualTime) {
 // range would take, the bounds come within a particle or two of those after 20 runs.
 TEST(ParticleShares, ConvergesToTheEqualWorkCut) {
   const long n = 1000;
-  const auto cost = [](long first, long last) {
-    double sum = 0.0;
-    for (long i = first; i < last; ++i) sum += i < 500 ? 3.0 : 1.0;
-    return sum;
-  };
   for (const int threads : {2, 3}) {
     mps::ParticleShares shares;
-    for (int run = 0; run < 20; ++run) {
-      shares.rebalance(n, threads);
-      for (int t = 0; t < threads; ++t) {
-        const auto [first, last] = shares.range(t, threads, n);
-        shares.add_time(t, threads, n, cost(first, last));
-      }
-    }
-    shares.rebalance(n, threads);
+    balance_two_rates(shares, n, threads, 20, 500, 3.0, 1.0);
     if (threads == 2) {
       EXPECT_NEAR(shares.range(0, 2, n).second, 333, 2);
     } else {
@@ -66,14 +85,14 @@ TEST(ParticleShares, AnotherTeamOrCountGetsEqualShares) {
   shares.rebalance(100, 2);
   shares.add_time(0, 2, 100, 3.0);
   shares.add_time(1, 2, 100, 1.0);
-  shares.rebalance(100, 2);  // bound at 41
+  shares.rebalance(100, 2);  // bound at 42
   EXPECT_EQ(shares.range(1, 3, 100), std::make_pair(33L, 66L));
   EXPECT_EQ(shares.range(0, 2, 90), std::make_pair(0L, 45L));
   shares.add_time(0, 1, 100, 9.0);  // a one-thread team: ignored
   shares.add_time(0, 2, 100, 1.0);
   shares.add_time(1, 2, 100, 1.0);
   shares.rebalance(100, 2);  // equal times: the bound stays
-  EXPECT_EQ(shares.range(0, 2, 100), std::make_pair(0L, 41L));
+  EXPECT_EQ(shares.range(0, 2, 100), std::make_pair(0L, 42L));
 }
 
 // Each index once, on two threads, with balanced shares and with dynamic chunks.
