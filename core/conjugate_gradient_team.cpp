@@ -13,12 +13,22 @@
 namespace mps {
 
 namespace {
-// (A v)_i as Eigen's row-major product forms it: one running sum in the row's order.
+// (A v)_i as Eigen's row-major product forms it: one running sum in the row's order. Two terms a
+// turn (the same adds in the same order, so the same sums): the loop of one term a turn ran a
+// quarter slower at some addresses in the library than at others (README "Balanced ends of the
+// loops, and the product's loop").
 double row_times(const SparseMatrix& a, const Eigen::VectorXd& v, int i) {
   const int* inner = a.innerIndexPtr();
   const double* values = a.valuePtr();
+  const double* x = v.data();
+  const int end = a.outerIndexPtr()[i + 1];
   double s = 0.0;
-  for (int k = a.outerIndexPtr()[i]; k < a.outerIndexPtr()[i + 1]; ++k) s += values[k] * v[inner[k]];
+  int k = a.outerIndexPtr()[i];
+  for (; k + 2 <= end; k += 2) {
+    s += values[k] * x[inner[k]];
+    s += values[k + 1] * x[inner[k + 1]];
+  }
+  if (k < end) s += values[k] * x[inner[k]];
   return s;
 }
 
