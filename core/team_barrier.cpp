@@ -3,8 +3,10 @@
 namespace mps {
 
 namespace {
-// About 100 us of polling before a waiter sleeps: longer than a phase of a CG iteration takes to
-// reach the barrier on the other thread up to the 3D dam break, far shorter than a time slice.
+// About 100 us of polling before a waiter sleeps (build/bin/team_barrier_cost measures it): the
+// waits of the 2D dam break's iterations, microseconds, end well within it; a longer wait (a 3D
+// phase lasts milliseconds, a descheduled thread a time slice) pays a sleep and a wake, small
+// beside it.
 constexpr int kSpins = 4000;
 
 void pause() {

@@ -3,9 +3,10 @@
 // even where no thread sleeps (gcc 12, config/linux/bar.c): about 1 us a barrier on this machine's
 // virtualised CPUs, on one thread too, against 0.4 us for the one cache-line round trip that a
 // barrier of two threads needs (build/bin/team_barrier_cost). Here the last thread to arrive
-// bumps a generation counter that the others spin on; a waiter that has spun for longer than a
-// phase of an iteration takes (more threads than CPUs: tests run side by side) sleeps on a
-// condition variable instead, and only then does the last thread make a system call, to wake it.
+// bumps a generation counter that the others poll; a waiter that has polled for about 100 us (a
+// long phase, or a thread descheduled where there are more threads than CPUs, as when tests run
+// side by side) sleeps on a condition variable instead, and only then does the last thread make a
+// system call, to wake it.
 // Acquire and release order the threads' memory as the OpenMP barrier's flush does: what a thread
 // wrote before wait() is seen by every thread after it.
 #pragma once
