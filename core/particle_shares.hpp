@@ -24,9 +24,10 @@ namespace mps {
 class ParticleShares {
  public:
   // Moves each bound halfway toward where the time measured since the last call (add_time) would
-  // be equal, the time of each range spread evenly over its particles; equal numbers where nothing
-  // was measured, or n or the team size changed. Halfway: one run's time is noisy, and the work
-  // moves with the flow.
+  // be equal, the time of each range spread evenly over its particles, to the nearest particle and
+  // by at least one where that point lies more than half a particle away; equal numbers where
+  // nothing was measured, or n or the team size changed. Halfway: one run's time is noisy, and the
+  // work moves with the flow.
   void rebalance(long n, int threads);
   // [first, last) of thread t of a team of `threads` over [0, n): its range when n and the team are
   // those of the last rebalance, else an equal share (a team of another size, as a nested one).

@@ -1,4 +1,5 @@
-# Tools the benchmark scripts beside them run (they assert nothing: not tests).
+# Benchmark tools (they assert nothing: not tests); solver_benchmark.py runs core_round_trip, the
+# others are run by hand (coarse_domains, team_barrier_cost: their commands are in the README).
 find_package(Threads REQUIRED)
 add_executable(core_round_trip core_round_trip.cpp)
 target_link_libraries(core_round_trip PRIVATE Threads::Threads)
