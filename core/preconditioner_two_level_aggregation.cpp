@@ -174,12 +174,17 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
   const int begin = starts[t], end = starts[t + 1];
   eigen_assert(threads <= static_cast<int>(coarse_shares_.size()));
   // Forward sweep from z = 0: z_i = (r_i - sum_{begin<=j<i} a_ij z_j) / a_ii (columns sorted: j < i
-  // first); the other blocks' z_j are still 0.
+  // first); the other blocks' z_j are still 0. On T threads the block's z is zeroed first, by
+  // stores that do not wait on one another: where the host puts the two CPUs on separate caches the
+  // sweep, a chain of dependent rows, stalled on getting its lines of z to write to, and the pressure
+  // solve on two threads took 5 % longer (README "The sweep's stores"). The copy that the other
+  // blocks read is made after the sweep for the same reason.
+  if (threads > 1) std::fill(x + begin, x + end, 0.0);
   for (int i = begin; i < end; ++i) {
     const int own = first_at_or_after(inner_, outer_[i], diagonal_[i], begin);
     x[i] = (r[i] - partial_row_product(values_, inner_, x, own, diagonal_[i])) * inverse_diagonal_[i];
-    if (threads > 1) before_sweep_[i] = x[i];
   }
+  if (threads > 1) std::copy(x + begin, x + end, before_sweep_.data() + begin);
   barrier.wait();
   // After that sweep row i's residual is -sum a_ij z_j over the j it left out (j > i, and j in an
   // earlier block); restricted (R r) by each thread over its rows in increasing order, the threads'
