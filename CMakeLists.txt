@@ -14,7 +14,6 @@ include(CTest)
 include(cmake/hardening.cmake)  # MPS_HARDENING: sanitizers and fuzz targets, off by default
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-set(MPS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The read-only shared folder (reference data)")
 
 add_subdirectory(core)
 add_subdirectory(geometry)        # CGAL + gmsh: shapes to particle layers

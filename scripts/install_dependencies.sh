@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds and tests with (see ../shared/DEPENDENCIES.md).
+# Installs the Debian 12 packages the project builds and tests with.
 # One VTK only: ParaView's. Never install libvtk9-dev (its python3-vtk9 conflicts with python3-paraview).
 set -euo pipefail
 packages=(

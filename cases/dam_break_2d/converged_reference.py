@@ -1,15 +1,15 @@
 """The issue-4 pressure metrics of independent converged 2D solvers of the same dam break, against
-Buchner's P1 curve (../shared/reference/buchner_2002_P1.csv), at their sensor heights.
+Buchner's P1 curve (data/reference/buchner_2002/buchner_2002_P1.csv), at their sensor heights.
 
 The solvers' wall-pressure histories are those distributed with TrixiParticles.jl
 (github.com/trixi-framework/TrixiParticles.jl, validation/dam_break_2d/, read at commit a720b1d54):
 its WCSPH and EDAC runs at H/40, H/80, H/400 (validation_reference_<method>_<res>.json) and the
 incompressible delta-SPH of De Courcy et al. (2024, CMAME 420:116700) at H/400, digitised
 (decourcy_pressure_sensor_P<k>.csv). Sensors on the right wall, centred at 6, 30, 60 and 160 mm
-above the floor (setup_marrone_2011.jl: top edge (y + 4.2)/600 H, 8.4 mm high). The data are not
-copied here: pass the folder of a checkout.
+above the floor (setup_marrone_2011.jl: top edge (y + 4.2)/600 H, 8.4 mm high). The files are copied,
+with their attribution, in data/reference/trixi_dam_break_2d/ (its README); that is the default folder.
 
-usage: python3 converged_reference.py TRIXI_DIR/validation/dam_break_2d
+usage: python3 converged_reference.py [FOLDER]   (FOLDER: e.g. a checkout's validation/dam_break_2d)
 """
 import json
 import math
@@ -45,7 +45,7 @@ def row(label, probe, tstar, pstar, experiment):
 
 
 def main():
-    folder = sys.argv[1]
+    folder = sys.argv[1] if len(sys.argv) > 1 else metrics.TRIXI_DAM_BREAK_2D
     experiment = metrics.read_reference(metrics.BUCHNER_P1)
     print("| solver | sensor (height) | arrival t* (error) | plateau p* (error) |")
     print("|---|---|---|---|")

@@ -10,8 +10,12 @@ import os
 import numpy as np
 
 H, G, RHO = 0.6, 9.81, 1000.0  # column height, gravity, density of case.json: t* and p* scales
-REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "reference")
-BUCHNER_P1 = os.path.join(REFERENCE, "buchner_2002_P1.csv")
+# The repository's reference series, one folder per source (data/reference/README.md).
+REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "reference")
+BUCHNER_P1 = os.path.join(REFERENCE, "buchner_2002", "buchner_2002_P1.csv")
+KOSHIZUKA_OKA_FRONT = os.path.join(REFERENCE, "koshizuka_oka_1996", "koshizuka_oka_1996_front.csv")
+MARTIN_MOYCE_FRONT = os.path.join(REFERENCE, "martin_moyce_1952", "martin_moyce_1952_front.csv")
+TRIXI_DAM_BREAK_2D = os.path.join(REFERENCE, "trixi_dam_break_2d")
 
 # The experiment's sensor integrates over about 9 mm; a particle signal is also
 # compared after a centred moving average of this width in t*.

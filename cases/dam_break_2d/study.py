@@ -34,7 +34,7 @@ import dam_break_metrics as metrics  # noqa: E402
 from run_folder import frames, read_frame  # noqa: E402
 
 PRESETS = ["paper-original", "paper-divergence", "paper-wc"]
-H, G, RHO, REFERENCE = metrics.H, metrics.G, metrics.RHO, metrics.REFERENCE
+H, G, RHO = metrics.H, metrics.G, metrics.RHO
 L_SURGE = 0.146                        # Koshizuka & Oka's column width
 PAPER_L0 = 0.012                       # the spacing the presets' dt were chosen for
 SNAPSHOT_TSTAR = [0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5]
@@ -143,7 +143,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     presets = [p for p in a.presets.split(",") if p]
     buchner = metrics.read_reference(metrics.BUCHNER_P1)
-    koshizuka = metrics.read_reference(os.path.join(REFERENCE, "koshizuka_oka_1996_front.csv"))
+    koshizuka = metrics.read_reference(metrics.KOSHIZUKA_OKA_FRONT)
     surge_l0 = a.l0 * 0.00365 / PAPER_L0
     end = a.tstar_end * math.sqrt(H / G)
     results, histories, fronts = {}, {}, {}
@@ -204,7 +204,7 @@ def plot_front(presets, fronts, koshizuka, path):
     figure, ax = plt.subplots(figsize=(8, 6))
     ax.plot(koshizuka["T"], koshizuka["Z"], "ko", label="Koshizuka & Oka (1996)")
     for series, marker in (("a_1.125in", "s"), ("a_2.25in", "^")):
-        mm = metrics.read_reference(os.path.join(REFERENCE, "martin_moyce_1952_front.csv"), series)
+        mm = metrics.read_reference(metrics.MARTIN_MOYCE_FRONT, series)
         ax.plot(mm["T"], mm["Z"], marker, mfc="none", color="gray", label=f"Martin & Moyce (1952) {series}")
     for preset in presets:
         ax.plot(*fronts[preset], label=preset)

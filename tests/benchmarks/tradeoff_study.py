@@ -148,7 +148,7 @@ def case_error(case, out, l0):
         buchner = metrics.read_reference(metrics.BUCHNER_P1)
         return metrics.pressure_metrics(tstar, pstar, buchner)["rms_error_smoothed_pstar"]
     if case == "surge_front":
-        koshizuka = metrics.read_reference(os.path.join(study.REFERENCE, "koshizuka_oka_1996_front.csv"))
+        koshizuka = metrics.read_reference(metrics.KOSHIZUKA_OKA_FRONT)
         return metrics.front_metrics(*study.surge_front(out, l0), koshizuka)["front_rms_relative_error"]
     with open(CASES["hydrostatic"][0]) as f:
         spec = json.load(f)
