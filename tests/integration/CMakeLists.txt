@@ -1,4 +1,5 @@
 # The mps command on real cases, checked by scripts that read its output with VTK (pvpython).
+set_property(DIRECTORY PROPERTY LABELS integration)  # every test here: ctest -L integration
 set(MPS_CASES "${PROJECT_SOURCE_DIR}/cases")
 
 add_test(NAME integration.hydrostatic_2d_bottom_pressure
@@ -121,3 +122,11 @@ set_tests_properties(integration.extremes_tall_column_h_over_l0_200 integration.
                      integration.extremes_film_running_up_a_wall integration.extremes_dt_just_under_and_over_the_limit
                      integration.extremes_still_tank_20_s
   PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
+
+# Issue 24: the repository stands on its own. A copy of the working tree in a temporary folder, with no
+# shared/ beside it, runs the main job's study at l0 0.024 m (no pictures) and the validation check on it;
+# and no tracked file outside docs/ and *.md names the team folder beside it. About 40 s on one thread.
+add_test(NAME integration.standalone_clone
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/standalone_clone_check.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:mps> $<TARGET_FILE:ParaView::pvpython>)
+set_tests_properties(integration.standalone_clone PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 900)

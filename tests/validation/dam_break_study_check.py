@@ -13,9 +13,13 @@ paper-original and paper-divergence, each:
   solution with the same widened bounds: |arrival - 2.85| <= 0.45, |plateau / 0.356 - 1| <= 37.5 %.
 paper-wc is run and printed (the review's finding is judged on the issue, not asserted).
 
-usage: pvpython dam_break_study_check.py MPS OUT
+usage: pvpython dam_break_study_check.py MPS OUT [--study-done]
+--study-done: OUT already holds the study at this l0 (`study.py --out OUT --l0 0.024 --no-render`, as the
+standalone-clone test runs it): it is checked, not run again.
 """
+import argparse
 import json
+import math
 import os
 import sys
 
@@ -30,16 +34,23 @@ WIDENING = 1.5
 ARRIVAL_TSTAR, PLATEAU_RELATIVE, FRONT_RMS = 0.3 * WIDENING, 0.25 * WIDENING, 0.15 * WIDENING
 PLATEAU_WINDOW_END = 5.3
 CONVERGED_AT_016 = {"arrival_tstar": 2.85, "plateau_pstar": 0.356}  # De Courcy et al. 2024, H/400
+L0 = 0.024  # the spacing these bounds are for
 
-mps, out = sys.argv[1:]
-sys.argv = ["study.py", "--mps", mps, "--out", out, "--l0", "0.024", "--no-render"]
-study.main()
-with open(os.path.join(out, "validation.json")) as f:
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("mps")
+parser.add_argument("out")
+parser.add_argument("--study-done", action="store_true", help="check the study already in OUT")
+a = parser.parse_args()
+if not a.study_done:
+    sys.argv = ["study.py", "--mps", a.mps, "--out", a.out, "--l0", str(L0), "--no-render"]
+    study.main()
+with open(os.path.join(a.out, "validation.json")) as f:
     results = json.load(f)
 
 checks = Checks()
 for preset in ("paper-original", "paper-divergence"):
     r = results[preset]
+    checks.expect(math.isclose(r["l0"], L0), f"{preset}: run at l0 {r['l0']} (the bounds are for {L0})")
     checks.expect(r["simulated_tstar"] > PLATEAU_WINDOW_END,
                   f"{preset}: dam break past t* {PLATEAU_WINDOW_END} ({r['simulated_tstar']:.2f}, {r['status']})")
     checks.expect(r["surge_status"] == "completed", f"{preset}: surge front completed ({r['surge_status']})")
