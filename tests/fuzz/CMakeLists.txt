@@ -1,6 +1,7 @@
 # libFuzzer targets of the case reader and the mesh readers (issue 8), built only in the
 # MPS_HARDENING configuration (cmake/hardening.cmake). Each test fuzzes for MPS_FUZZ_SECONDS
 # (60) from seeds: the hostile-input corpus, the project's cases and test meshes. Label "fuzz".
+set_property(DIRECTORY PROPERTY LABELS hardening)  # every test here, beside its own label fuzz
 if(NOT MPS_HARDENING)
   return()
 endif()

@@ -2,6 +2,7 @@
 # Tests that do not render run headless (pvpython --dr); the one that renders runs
 # on a private Xvfb (Debian's ParaView renders through X only, DEPENDENCIES.md;
 # scripts/with_display.sh says why not xvfb-run -a).
+set_property(DIRECTORY PROPERTY LABELS pvpython)  # every test here: ctest -L pvpython
 set(plugin $<TARGET_FILE:MPSPlugin>)
 set(small_dam_break "${PROJECT_SOURCE_DIR}/cases/dam_break_2d/case_small.json")
 

@@ -1,5 +1,6 @@
 # Validation against experiments: the issue-4 dam-break study at the coarse l0 = 0.024 m
 # (about a minute on one thread), bounds widened by half.
+set_property(DIRECTORY PROPERTY LABELS validation)  # every test here: ctest -L validation
 add_test(NAME validation.dam_break_study_l0_0024
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/dam_break_study_check.py $<TARGET_FILE:mps>
           ${MPS_TEST_OUTPUT}/dam_break_study_l0_0024)
