@@ -14,6 +14,10 @@ include(CTest)
 include(cmake/hardening.cmake)  # MPS_HARDENING: sanitizers and fuzz targets, off by default
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Installed, bin/mps finds the project's libraries in ../lib and they find each other beside
+# themselves, so a prefix runs wherever it is put, without LD_LIBRARY_PATH (cmake/install.cmake).
+file(RELATIVE_PATH mps_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${mps_bin_to_lib}" "$ORIGIN")
 
 add_subdirectory(core)
 add_subdirectory(geometry)        # CGAL + gmsh: shapes to particle layers
@@ -24,3 +28,4 @@ add_subdirectory(vtk_filters)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+include(cmake/install.cmake)      # cmake --install: mps, the plugin, the pvpython module, the cases

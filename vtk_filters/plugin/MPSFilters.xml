@@ -136,6 +136,11 @@
         <TimeStepsInformationHelper/>
         <Documentation>The case's output times.</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <!-- Shown as the particles they are, without the user picking a representation: spheres of
+             ParaView's default Gaussian radius, coloured by the output's active scalars (pressure). -->
+        <RepresentationType view="RenderView" type="Point Gaussian"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="filters">

@@ -13,22 +13,28 @@ from pathlib import Path
 from paraview import servermanager
 import paraview.simple as pv
 
-REPOSITORY = Path(__file__).resolve().parents[2]
+REPOSITORY = Path(__file__).resolve().parents[2]  # in the source tree; installed, ParaView finds the plugin
 DEFAULT_PLUGIN = REPOSITORY / "build" / "lib" / "paraview-5.11" / "plugins" / "MPSPlugin" / "MPSPlugin.so"
 
 
 def load_plugin(path=None):
-    """Loads the plugin (path, else $MPS_PLUGIN, else the top-level build's) into paraview.simple."""
-    path = str(path or os.environ.get("MPS_PLUGIN") or DEFAULT_PLUGIN)
+    """Loads the plugin into paraview.simple: `path`, else $MPS_PLUGIN, else the one ParaView loaded at
+    start-up (an installed prefix: PV_PLUGIN_PATH or PV_PLUGIN_CONFIG_FILE), else the top-level build's."""
+    path = path or os.environ.get("MPS_PLUGIN")
+    if not path and hasattr(pv, "MPSSimulation"):
+        return
+    path = str(path or DEFAULT_PLUGIN)
     if not Path(path).is_file():
-        raise SystemExit(f"MPS plugin not found at {path}: build the project or pass --plugin")
+        raise SystemExit(f"MPS plugin not found at {path}: build the project, pass --plugin, or set "
+                         "PV_PLUGIN_PATH to an installed PREFIX/lib/paraview-5.11/plugins/MPSPlugin")
     pv.LoadPlugin(path, ns=vars(pv))
 
 
 def script_arguments(description, default_out):
     """The command line every case script shares: --plugin, --out, --set (repeatable)."""
     parser = argparse.ArgumentParser(description=description)
-    parser.add_argument("--plugin", help="MPSPlugin.so (default: $MPS_PLUGIN or build/lib/...)")
+    parser.add_argument("--plugin", help="MPSPlugin.so (default: $MPS_PLUGIN, the one on PV_PLUGIN_PATH, "
+                                         "or build/lib/...)")
     parser.add_argument("--out", default=default_out, help="folder for the CSV, the plot and the snapshot")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override of the case, as `mps run --set` takes it")
