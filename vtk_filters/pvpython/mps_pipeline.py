@@ -4,6 +4,9 @@ snapshot. The case scripts (cases/*/probe_in_pipeline.py) and the pvpython tests
 these, so a script says only which case and which probes.
 
 Rendering needs an X display: run scripts that render as `scripts/with_display.sh pvpython ...`.
+Installed (cmake --install), this module is PREFIX/lib/python3/dist-packages/mps_pipeline.py: with that
+folder on PYTHONPATH and PREFIX/lib/paraview-5.11/plugins/MPSPlugin on PV_PLUGIN_PATH, ParaView loads the
+plugin at start-up and load_plugin() takes it.
 """
 import argparse
 import csv
