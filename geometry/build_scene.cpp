@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "errors.hpp"
-#include "lattice_scene.hpp"
+#include "model/errors.hpp"
+#include "scene/lattice_scene.hpp"
 #include "particle_layers.hpp"
 #include "shape_loader.hpp"
 

@@ -1,5 +1,5 @@
 // The whole scene of a case: core's boxes and geometry/'s mesh shapes on one
-// lattice (core/lattice_scene.hpp). Solids first (boxes, then meshes), then the
+// lattice (core/scene/lattice_scene.hpp). Solids first (boxes, then meshes), then the
 // fluid (boxes, then fluid meshes) where no solid forbids it; then the region of
 // interest, if any, drops the wall and dummy particles outside it.
 // Surfaces handed over in memory (vtkMPSParticleLayers: a pipeline's polydata)
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "case_spec.hpp"
+#include "model/case_spec.hpp"
 #include "triangle_soup.hpp"
 
 namespace mps::geometry {

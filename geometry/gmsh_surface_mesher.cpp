@@ -5,7 +5,7 @@
 #include <functional>
 #include <unordered_map>
 
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "gmsh_session.hpp"
 
 namespace mps::geometry {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "errors.hpp"
+#include "model/errors.hpp"
 
 namespace mps::geometry {
 

@@ -1,4 +1,4 @@
-// A shape's particles on the case's lattice (core/lattice_scene.hpp), by the
+// A shape's particles on the case's lattice (core/scene/lattice_scene.hpp), by the
 // rules the box builder follows, so boxes and meshes agree where they meet:
 // inside a solid, points at depth [0, wall l0) from its surface are wall
 // particles and the next dummy l0 dummies; fluid keeps out of the solid and at
@@ -7,7 +7,7 @@
 #pragma once
 #include <map>
 
-#include "lattice_scene.hpp"
+#include "scene/lattice_scene.hpp"
 #include "solid_shape.hpp"
 
 namespace mps::geometry {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "gmsh_surface_mesher.hpp"
 #include "mesh_file_check.hpp"
 

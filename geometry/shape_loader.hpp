@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "case_spec.hpp"
+#include "model/case_spec.hpp"
 #include "solid_shape.hpp"
 
 namespace mps::geometry {

@@ -1,7 +1,7 @@
 // Places a shape in the case: x_case = R (scale x_file) + translate, with R
 // rotating about x, then y, then z by rotate_deg (ShapeSource, case_spec.hpp).
 #pragma once
-#include "case_spec.hpp"
+#include "model/case_spec.hpp"
 #include "triangle_soup.hpp"
 
 namespace mps::geometry {

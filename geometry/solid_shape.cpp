@@ -19,7 +19,7 @@
 
 #include <sstream>
 
-#include "errors.hpp"
+#include "model/errors.hpp"
 
 namespace mps::geometry {
 

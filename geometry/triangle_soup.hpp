@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 namespace mps::geometry {
 

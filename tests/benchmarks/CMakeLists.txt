@@ -6,7 +6,7 @@ target_link_libraries(core_round_trip PRIVATE Threads::Threads)
 target_compile_options(core_round_trip PRIVATE -Wall -Wextra)
 
 add_executable(coarse_domains coarse_domains.cpp)
-target_include_directories(coarse_domains PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+target_include_directories(coarse_domains PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core/linear_solvers)
 target_link_libraries(coarse_domains PRIVATE mps_core)
 target_compile_options(coarse_domains PRIVATE -Wall -Wextra)
 

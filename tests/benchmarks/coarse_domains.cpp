@@ -1,5 +1,5 @@
 // The coarse solve by domains against one domain (coarse_solver_by_domains.hpp) on 3D blocks: the
-// grid operators of tests/core/grid_operator.hpp, factorised as one domain and as two (a team of
+// grid operators of tests/core/linear_solvers/grid_operator.hpp, factorised as one domain and as two (a team of
 // two threads), then solved. Prints per block the unknowns n, the separator s, s^3 / n^2 (the
 // header's fall-back test: above 4 one domain is kept) and the fastest of five factorisations and
 // of five runs of ten solves, for each. Not a test: it asserts nothing.
@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "coarse_solver_by_domains.hpp"
+#include "linear_solvers/coarse_solver_by_domains.hpp"
 #include "grid_operator.hpp"
 
 namespace {

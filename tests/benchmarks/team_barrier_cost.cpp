@@ -1,5 +1,5 @@
 // The cost of one barrier on 1 and 2 threads (issue 7): OpenMP's barrier (libgomp) against
-// mps::TeamBarrier (core/team_barrier.hpp), the fastest of 5 trials of 100,000 barriers each, in
+// mps::TeamBarrier (core/parallel/team_barrier.hpp), the fastest of 5 trials of 100,000 barriers each, in
 // nanoseconds a barrier. The conjugate gradient waits at eight barriers an iteration. Then how long
 // a TeamBarrier waiter polls before it sleeps: one thread waits while the other sleeps 20 ms before
 // it arrives, and the waiter's own CPU time over the wait is its polling (the median of 5).
@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "team_barrier.hpp"
+#include "parallel/team_barrier.hpp"
 
 namespace {
 

@@ -76,7 +76,7 @@ def record(threads, work):
 
 
 def waiting(sample):
-    """In libgomp, or at the conjugate gradient's own barrier (core/team_barrier.hpp)."""
+    """In libgomp, or at the conjugate gradient's own barrier (core/parallel/team_barrier.hpp)."""
     return "libgomp" in sample[3] or sample[2].startswith("mps::TeamBarrier::")
 
 

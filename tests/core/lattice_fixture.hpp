@@ -3,10 +3,10 @@
 #pragma once
 #include <cmath>
 
-#include "kernel_koshizuka.hpp"
-#include "neighbour_search.hpp"
-#include "operator_scale.hpp"
-#include "reference_values.hpp"
+#include "kernels/kernel_koshizuka.hpp"
+#include "neighbours/neighbour_search.hpp"
+#include "operators/operator_scale.hpp"
+#include "kernels/reference_values.hpp"
 
 struct LatticeBlock {
   mps::Particles particles;

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "case_reader.hpp"
-#include "errors.hpp"
-#include "run_limits.hpp"
+#include "io/case_reader.hpp"
+#include "model/errors.hpp"
+#include "io/run_limits.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

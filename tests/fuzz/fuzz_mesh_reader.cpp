@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "shape_file_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

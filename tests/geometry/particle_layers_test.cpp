@@ -5,7 +5,7 @@
 #include <map>
 
 #include "build_scene.hpp"
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "shape_files.hpp"
 
 namespace {

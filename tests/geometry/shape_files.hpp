@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 namespace mps::test {
 

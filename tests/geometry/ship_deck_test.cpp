@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "build_scene.hpp"
-#include "case_reader.hpp"
+#include "io/case_reader.hpp"
 #include "shape_loader.hpp"
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 namespace {
 

@@ -46,7 +46,7 @@ set_tests_properties(integration.hydrostatic_2d_pressure_divergence
 
 # Eq. 26 (pnd_highorder) with the smooth kernel 6 at 3.1 l0 (the radii of paper-wc): with kernel 3
 # at 2.1 l0 the unrelaxed Dn/Dt source stops the tank at t = 1.6 s (dt 1 ms) or reads +3.75 % (dt
-# 0.5 ms); core/poisson_source_highorder.hpp says why. Measured +1.02 %, +0.76 %, +0.41 % at dt 1,
+# 0.5 ms); core/pressure/poisson_source_highorder.hpp says why. Measured +1.02 %, +0.76 %, +0.41 % at dt 1,
 # 0.8, 0.5 ms.
 add_test(NAME integration.hydrostatic_2d_pressure_pnd_highorder
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
@@ -59,7 +59,7 @@ set_tests_properties(integration.hydrostatic_2d_pressure_pnd_highorder
 # Eq. 29 (eos), no linear system. Eq. 17 (p_i + p_j): the minimum-pressure gradients 16 and 18 are not
 # antisymmetric and pump energy into an explicit pressure. Kernel 6 at 3.1 l0, as paper-wc. Two aids the
 # weakly compressible literature uses, and without which the tank does not keep still: gravity ramped in
-# over 0.5 s (physics.gravity_ramp_time, ~4 acoustic periods 4H/c0 = 0.12 s; core/gravity_ramp.hpp), and a
+# over 0.5 s (physics.gravity_ramp_time, ~4 acoustic periods 4H/c0 = 0.12 s; core/stepping/gravity_ramp.hpp), and a
 # viscosity of 5e-3 m2/s standing for an artificial viscosity (Monaghan 2005, Rep. Prog. Phys. 68:1703:
 # nu = alpha h c0 / (2(d + 2)), alpha = 0.065 at h = re/2, c0 = 20 m/s): with water's 1e-6 the particle
 # noise grows from t ~ 0.25 s to a kinetic energy of ~2 J/m (11 J/m with kernel 3; c0 25 m/s), ramp or not.

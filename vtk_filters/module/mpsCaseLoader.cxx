@@ -1,7 +1,7 @@
 #include "mpsCaseLoader.h"
 
 #include "build_scene.hpp"
-#include "run_limits.hpp"
+#include "io/run_limits.hpp"
 #include "shape_bounds.hpp"
 
 std::unique_ptr<mps::Simulation> mpsBuildSimulation(const mps::CaseSpec& spec, const std::string& case_path,

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "case_reader.hpp"
+#include "io/case_reader.hpp"
 #include "mpsFiltersModule.h"
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 struct mpsLoadedCase {
   nlohmann::json Resolved;                      // the case after preset and overrides (for the record)

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mpsFiltersModule.h"
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 class vtkPolyData;
 

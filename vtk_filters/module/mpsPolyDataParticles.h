@@ -6,7 +6,7 @@
 #define mpsPolyDataParticles_h
 
 #include "mpsFiltersModule.h"
-#include "particles.hpp"
+#include "model/particles.hpp"
 
 class vtkPointSet;
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "mpsFiltersModule.h"
-#include "case_spec.hpp"
-#include "particles.hpp"
+#include "model/case_spec.hpp"
+#include "model/particles.hpp"
 
 class MPSFILTERS_EXPORT mpsRunOutput {
  public:

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "case_reader.hpp"
+#include "io/case_reader.hpp"
 #include "mpsFiltersModule.h"
 
 // The drop-down entry (and empty string) that keeps the case file's own choice.

@@ -16,11 +16,11 @@
 #include <iterator>
 #include <map>
 
-#include "catalogue.hpp"
+#include "stepping/catalogue.hpp"
 #include "mpsCaseLoader.h"
 #include "mpsParticlePolyData.h"
 #include "mpsSimulationSettings.h"
-#include "presets.hpp"
+#include "io/presets.hpp"
 
 // In-memory checkpoints (mps::SimulationState, which core restores bit for bit)
 // are kept at the output times reached, up to this many bytes of particles.

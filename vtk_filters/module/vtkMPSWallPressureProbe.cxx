@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "mpsPolyDataParticles.h"
-#include "probes.hpp"
+#include "probes/probes.hpp"
 
 namespace {
 

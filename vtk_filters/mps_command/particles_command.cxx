@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "mpsParticlePolyData.h"
 #include "build_scene.hpp"
 

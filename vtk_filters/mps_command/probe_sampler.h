@@ -3,7 +3,7 @@
 // resumed run samples at the same steps as the uninterrupted one.
 #pragma once
 #include "mpsRunOutput.h"
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 class ProbeSampler {
  public:

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "checkpoint.hpp"
-#include "errors.hpp"
+#include "io/checkpoint.hpp"
+#include "model/errors.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // The mps command's checkpoints (DESIGN.md: mps run --resume DIR). DIR/checkpoint.bin holds
-// the solver's state (core/checkpoint.hpp) and this front end's record of the run: the case
+// the solver's state (core/io/checkpoint.hpp) and this front end's record of the run: the case
 // file it was started from (mesh paths are relative to it), the run folder's position, the
 // probe sampler's, and the wall time spent so far.
 #pragma once
@@ -8,7 +8,7 @@
 
 #include "mpsRunOutput.h"
 #include "probe_sampler.h"
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 struct RunRecord {
   std::string case_path;

@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "case_reader.hpp"
+#include "io/case_reader.hpp"
 #include "commands.h"
-#include "errors.hpp"
+#include "model/errors.hpp"
 #include "malloc_policy.h"
 #include "mpsCaseLoader.h"
 #include "mpsRunOutput.h"
@@ -24,7 +24,7 @@
 #include "run_checkpoints.h"
 #include "run_summary.h"
 #include "stop_signal.h"
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 namespace {
 

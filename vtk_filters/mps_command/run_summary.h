@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "simulation.hpp"
+#include "stepping/simulation.hpp"
 
 nlohmann::json run_summary(const mps::Simulation& simulation, const std::string& status, double wall_time_s,
                            double output_s);

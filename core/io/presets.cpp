@@ -1,0 +1,108 @@
+#include "io/presets.hpp"
+
+namespace mps {
+
+namespace {
+
+// A preset replaces the case's solver choices; the options its pressure does not use are
+// removed (null in a merge patch), since the case reader refuses them (e.g. a linear-solver
+// setting with the explicit eos).
+nlohmann::json removing(nlohmann::json solver, const std::vector<const char*>& unused) {
+  for (const char* key : unused) solver[key] = nullptr;
+  return solver;
+}
+
+}  // namespace
+
+const std::vector<Preset>& presets() {
+  // Defaults the review leaves out, each measured on the coarse dam break (case_small.json to
+  // t = 1 s, one run per value; issue 3 report has the tables):
+  // - radii 2.1 / 2.1 / 4.0 l0 (n / gradient / Laplacian; Koshizuka et al. 1998, EQUATIONS.md A)
+  //   for the original MPS. The smooth kernels 5 and 6 put almost no weight on the 2 l0 shell at
+  //   re = 2.1 l0 (kernel 5: w(2 l0)/w(l0) = 0.002), so their presets use 3.1 l0 (MPS-Basic, [Poly]).
+  //   paper-divergence at 2.1 l0 lost 2 of 1500 particles in the still tank (hydrostatic case, 2 s;
+  //   none at 3.1 l0), though on the coarse dam break it kept particles farther from the walls
+  //   (closer than l0/2 to the wall surface: 1 particle-frame in 5 runs vs 9-21 in each of 5 runs
+  //   at 3.1 l0) and took 45% more CG iterations; the pressure at P was a little nearer the
+  //   experiment at 3.1 l0 (smoothed RMS error 0.36-0.40 vs 0.41-0.44 rho g H). paper-wc at 2.1 l0:
+  //   the pressure at P is noisier (noise index 0.57 vs 0.35 rho g H) for the same RMS error.
+  // - solver tolerance 1e-8 relative (the case's CG setting): 1e-6 saves 20% of the iterations and
+  //   moves the plateau pressure at P by up to 12%.
+  // - gamma of eq. 28: 0.01, the low end of Lee et al. (2011)'s 0.01-0.05. At 3.1 l0 all three of
+  //   0.01, 0.02, 0.05 give the same pressure at P (smoothed RMS error 0.36-0.38 rho g H); 0.05
+  //   lost a particle, 0.02 had fewer near the walls (10 vs 21 particle-frames): no clear winner.
+  // - sound speed of eq. 29: 12 m/s, the most the review's dt = 0.0004 s allows at l0 = 0.012 m
+  //   under the acoustic limit c0 dt/l0 <= 0.4. On that dam break to 1 s, 20 m/s (0.67) blew up at
+  //   t = 0.51 s (Courant number 6.2); 12 m/s completes (Courant 0.55, 1 particle of 5000 lost). On
+  //   the coarse one 12, 15 and 20 m/s are all stable, the plateau at P nearest the experiment at
+  //   12 m/s. It is below the usual c0 >= 10 u_max (~50 m/s here), which would need dt <= 0.0001 s:
+  //   the review's dt makes this MPS noticeably compressible.
+  // - collision wall_surface for paper-divergence and paper-wc (issue 3; core/collision/collision_model.hpp). With the
+  //   pair collision of [mps.c] the full dam break (l0 = 0.012 m, to 1 s) lost particles through the
+  //   walls: paper-divergence 4 (the surge front hits the right wall at 4.3 m/s midway between two wall
+  //   particles; the smooth kernel 5 with gamma 0.01 gives no stiff short-range pressure), paper-wc 1
+  //   and 1 more left inside the right wall; with wall_surface none, and no fluid particle outside the
+  //   tank in any frame (paper-wc also needs the sps_les stress fix of velocity_operators.hpp: without
+  //   it lone particles sliding on the now smooth wall ran up the right wall, 5 lost out of the top).
+  //   paper-original keeps the pair collision, which loses none there; with wall_surface it loses none
+  //   too (max Courant 0.81 against 0.65), but the pressure at P moves (mean over 0.8-0.9 s 0.27 against
+  //   0.21 rho g H), and with the wall normal taken over its 4 l0 search radius instead of 2.1 l0 it
+  //   lost 3 at the floor-wall corner.
+  static const std::vector<Preset> all = {
+      {"paper-original",
+       "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, dt 0.0014 s",
+       {{"solver", removing({{"kernel", "koshizuka"},
+                             {"gradient", "sanchez_mondragon"},
+                             {"pressure", "pnd"},
+                             {"lambda", "corrected"},
+                             {"laplacian", "standard"},
+                             {"free_surface", "pnd_beta"},
+                             {"beta", 0.97},
+                             {"turbulence", "none"},
+                             {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
+                            {"gamma", "sound_speed"})},
+        {"time", {{"dt", 0.0014}}}}},
+      {"paper-divergence",
+       "review section 2, divergence MPS: gradient 18, PPE 28 (gamma 0.01), lambda 30, Laplacian 14, kernel 5, "
+       "dt 0.0014 s, wall_surface collision",
+       {{"solver", removing({{"kernel", "lee"},
+                             {"gradient", "sanchez_mondragon"},
+                             {"pressure", "mixed"},
+                             {"gamma", 0.01},
+                             {"collision", "wall_surface"},
+                             {"lambda", "corrected"},
+                             {"laplacian", "standard"},
+                             {"free_surface", "pnd_beta"},
+                             {"beta", 0.97},
+                             {"turbulence", "none"},
+                             {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                            {"relaxation", "sound_speed"})},
+        {"time", {{"dt", 0.0014}}}}},
+      {"paper-wc",
+       "review section 2, weakly compressible MPS: EOS 29 (gamma 7, c0 12 m/s), gradient 18, Laplacian 21, "
+       "kernel 6, sps_les, dt 0.0004 s, wall_surface collision",
+       {{"solver", removing({{"kernel", "shakibaeinia"},
+                             {"gradient", "sanchez_mondragon"},
+                             {"pressure", "eos"},
+                             {"sound_speed", 12.0},
+                             {"collision", "wall_surface"},
+                             {"lambda", "standard"},
+                             {"laplacian", "xu_jin"},
+                             {"free_surface", "pnd_beta"},
+                             {"beta", 0.97},
+                             {"turbulence", "sps_les"},
+                             {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                            {"linear_solver", "relaxation", "compressibility", "gamma"})},
+        {"time", {{"dt", 0.0004}}}}},
+  };
+  return all;
+}
+
+const Preset* find_preset(const std::string& name) {
+  for (const auto& p : presets()) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+}  // namespace mps

@@ -1,0 +1,85 @@
+#include "probes/probes.hpp"
+
+#include <Eigen/Geometry>  // cross()
+#include <cmath>
+#include <limits>
+
+#include "model/errors.hpp"
+
+namespace mps {
+
+namespace {
+
+constexpr int kSamplesPerRadius = 10;
+
+std::size_t nearest_wall_particle(const Particles& particles, const Vec3& point) {
+  std::size_t best = particles.size();
+  double best_distance = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.type[i] != ParticleType::wall) continue;
+    const double d = (particles.position[i] - point).squaredNorm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+// Evenly spaced points of the sensor face: a segment (2D) or a disc (3D) normal to `normal`.
+std::vector<Vec3> face_points(const ProbeSpec& spec, int dimension) {
+  const Vec3 n = spec.normal.normalized();
+  const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 t1 = dimension == 2 ? Vec3(-n.y(), n.x(), 0.0) : n.cross(helper).normalized();
+  const Vec3 t2 = n.cross(t1);
+  const double step = spec.sensor_radius / kSamplesPerRadius;
+  std::vector<Vec3> points;
+  const int reach_2 = dimension == 3 ? kSamplesPerRadius : 0;
+  for (int a = -kSamplesPerRadius; a <= kSamplesPerRadius; ++a) {
+    for (int b = -reach_2; b <= reach_2; ++b) {
+      if (a * a + b * b > kSamplesPerRadius * kSamplesPerRadius) continue;
+      points.push_back(spec.position + a * step * t1 + b * step * t2);
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles) {
+  for (const auto& spec : specs) {
+    Probe probe{spec.name, nearest_wall_particle(particles, spec.position), {}};
+    if (probe.nearest == particles.size()) {
+      throw InputError("probes." + spec.name + ": the case has no wall particle for the probe to read");
+    }
+    if (spec.sensor_radius > 0.0) {
+      for (const Vec3& x : face_points(spec, particles.dimension)) {
+        probe.face_samples.push_back(nearest_wall_particle(particles, x));
+      }
+    }
+    probes_.push_back(std::move(probe));
+  }
+}
+
+std::vector<std::string> ProbeSet::columns() const {
+  std::vector<std::string> names;
+  for (const auto& p : probes_) {
+    names.push_back(p.name);
+    if (!p.face_samples.empty()) names.push_back(p.name + "_sensor");
+  }
+  return names;
+}
+
+std::vector<double> ProbeSet::read(const Particles& particles) const {
+  std::vector<double> values;
+  for (const auto& p : probes_) {
+    values.push_back(particles.pressure[p.nearest]);
+    if (p.face_samples.empty()) continue;
+    double sum = 0.0;
+    for (std::size_t i : p.face_samples) sum += particles.pressure[i];
+    values.push_back(sum / static_cast<double>(p.face_samples.size()));
+  }
+  return values;
+}
+
+}  // namespace mps

@@ -1,0 +1,32 @@
+// Wall-pressure probes. A probe reads the pressure of the wall particle nearest
+// its point (the review's reading of P). With a sensor radius it also gives what
+// a flush-mounted sensor face sees: the face (a segment in 2D, a disc in 3D,
+// centred on the point, normal to the wall's normal) is sampled evenly and each
+// sample takes the pressure of its nearest wall particle, so each particle counts
+// with the share of the face it covers. Walls do not move: particles are chosen once.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "model/case_spec.hpp"
+
+namespace mps {
+
+class ProbeSet {
+ public:
+  ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles);
+  // Column names of probes.csv: each probe's name, and name_sensor for those with a radius.
+  std::vector<std::string> columns() const;
+  std::vector<double> read(const Particles& particles) const;
+  std::size_t size() const { return probes_.size(); }
+
+ private:
+  struct Probe {
+    std::string name;
+    std::size_t nearest;
+    std::vector<std::size_t> face_samples;  // the nearest wall particle of each face sample
+  };
+  std::vector<Probe> probes_;
+};
+
+}  // namespace mps

@@ -1,0 +1,128 @@
+// One MPS run: the particles, the chosen models and the semi-implicit step
+// (predictor-corrector, review eqs. 32-33, EQUATIONS.md section B). The mps
+// command and the VTK source both drive this class, so a case gives the same
+// numbers through either.
+#pragma once
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/case_spec.hpp"
+#include "stepping/catalogue.hpp"
+#include "neighbours/neighbour_search.hpp"
+#include "operators/operator_scale.hpp"
+#include "parallel/particle_shares.hpp"
+#include "stepping/phase_timer.hpp"
+#include "probes/probes.hpp"
+
+namespace mps {
+
+struct RunStatistics {
+  long steps = 0;
+  double courant = 0.0;      // of the last step: max |u| dt / l0
+  double max_courant = 0.0;
+  long solver_iterations_total = 0;
+  int solver_iterations_max = 0;
+  int solver_iterations_last = 0;
+  long particles_lost = 0;   // left the domain box
+  // Adaptive steps (time.adaptive): the time reached and the step that got there; with a fixed
+  // dt, time is steps x dt and these stay 0.
+  double time = 0.0;
+  double dt = 0.0;
+  double max_speed = 0.0;  // of the fluid after the last step
+  double mean_solver_iterations() const {
+    return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
+  }
+};
+
+// Everything of a run that the next step reads, for checkpoints (core/io/checkpoint.hpp): a run
+// restored from it repeats the uninterrupted run bit for bit (same build, same thread count).
+// The rest (neighbour lists, lambda, the pressure matrix, scratch) is rebuilt by every step; the
+// pressure is kept because it is the warm start of the next solve.
+struct SimulationState {
+  Particles particles;
+  RunStatistics statistics;
+  std::map<std::string, double> phase_seconds;  // so that summary.json counts the whole run
+  // Per catalogue category, the fields its model carries from step to step (carried_fields.hpp).
+  std::map<std::string, std::vector<std::vector<double>>> model_fields;
+};
+
+class Simulation {
+ public:
+  // Builds the particles from the case's boxes; a case with mesh shapes
+  // (geometry.solids, geometry.fluid_meshes) needs geometry/'s build_scene and
+  // the constructor below, and is refused here with an InputError.
+  explicit Simulation(const CaseSpec& spec);
+  // Runs the given particles (e.g. mps::geometry::build_scene(spec)).
+  Simulation(const CaseSpec& spec, Particles particles);
+
+  const CaseSpec& spec() const { return spec_; }
+  const Particles& particles() const { return particles_; }
+  const ReferenceScales& scales() const { return scales_; }
+  const ProbeSet& probes() const { return probes_; }
+  const RunStatistics& statistics() const { return stats_; }
+  const PhaseTimer& timer() const { return timer_; }
+  // The case's dt against the Courant, viscous and acoustic bounds, one line per violation
+  // (time_step_limits.hpp), found when the run was built.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The models this case runs, by catalogue category, and the step time spent in each
+  // (PhaseTimer keys model_time_key(category)); the kernel's is the number density's.
+  std::vector<std::pair<std::string, std::string>> active_models() const;
+  static std::string model_time_key(const std::string& category) { return "model:" + category; }
+  // With a fixed dt, time is step count x dt, so output times are met without drift; adaptive
+  // steps add up their dt and land on each output time exactly (advance_to).
+  double time() const {
+    return spec_.time.adaptive ? stats_.time : static_cast<double>(stats_.steps) * spec_.time.dt;
+  }
+  long steps() const { return stats_.steps; }
+  Vec3 domain_min() const { return domain_min_; }
+  Vec3 domain_max() const { return domain_max_; }
+
+  // Throws SimulationFailure naming the step, the time and the cause: a Courant number above 2, a
+  // diverged pressure solve, or NaN/Inf in a named field (position, velocity, pressure) after the
+  // phase where it first appears; the particles are then those of the failed step. With time.adaptive
+  // the step is next_dt() long, or dt when given (advance_to shortens it to meet an output time).
+  void step(double dt = 0.0);
+  // The next adaptive step: the case's Courant number at the speed the step may reach, within
+  // max_dt and the viscous and acoustic bounds (time_step_limits.hpp).
+  double next_dt() const;
+  // Steps until time() reaches t; after_step runs after every step. steps_to_reach is for a fixed dt.
+  void advance_to(double t, const std::function<void()>& after_step = {});
+  // 0, output_interval, 2 output_interval, ... up to and including the end time.
+  std::vector<double> output_times() const;
+  long steps_to_reach(double t) const;
+
+  // A copy of the state (simulation_state.cpp); restore() takes one of the same case, built the
+  // same way (particle count and dimension are checked: InputError otherwise).
+  SimulationState state() const;
+  void restore(const SimulationState& state);
+
+ private:
+  void compute_number_density();
+  void predict_velocity(double dt);
+  // g at the step's start: the case's gravity, ramped in over physics.gravity_ramp_time (gravity_ramp.hpp).
+  Vec3 gravity() const;
+  void mark_lost_particles();
+  template <typename Value>
+  void check_finite(const char* field, const std::vector<Value>& values, const char* phase) const;
+  [[noreturn]] void fail(const std::string& cause) const;
+
+  CaseSpec spec_;
+  Particles particles_;
+  SolverModels models_;
+  ReferenceScales scales_;
+  ProbeSet probes_;
+  NeighbourSearch neighbours_;
+  PhaseTimer timer_;
+  RunStatistics stats_;
+  Vec3 domain_min_, domain_max_;
+  std::vector<Vec3> start_position_;  // r^n while the formulation works at r*
+  std::vector<Vec3> work_;            // viscous Laplacian, then pressure acceleration
+  std::vector<double> lambda_;
+  ParticleShares number_density_shares_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace mps

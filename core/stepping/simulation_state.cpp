@@ -1,0 +1,63 @@
+// Simulation::state and restore: the checkpoint's view of a run (simulation.hpp, SimulationState).
+#include <utility>
+
+#include "model/carried_fields.hpp"
+#include "model/errors.hpp"
+#include "stepping/simulation.hpp"
+
+namespace mps {
+
+namespace {
+
+// The models that may carry fields, by their catalogue category (the key in SimulationState).
+template <typename Visit>
+void for_each_model(const SolverModels& models, Visit visit) {
+  visit("gradient", models.gradient.get());
+  visit("laplacian", models.laplacian.get());
+  visit("pressure", models.pressure.get());
+  visit("lambda", models.lambda.get());
+  visit("free_surface", models.free_surface.get());
+  visit("collision", models.collision.get());
+  visit("turbulence", models.turbulence.get());
+}
+
+}  // namespace
+
+SimulationState Simulation::state() const {
+  SimulationState s;
+  s.particles = particles_;
+  s.statistics = stats_;
+  s.phase_seconds = timer_.seconds();
+  for_each_model(models_, [&](const char* category, const auto* model) {
+    if (const auto* carrier = dynamic_cast<const CarriesFields*>(model)) {
+      s.model_fields[category] = carrier->carried_fields();
+    }
+  });
+  return s;
+}
+
+void Simulation::restore(const SimulationState& s) {
+  const auto mismatch = [&](const std::string& what) {
+    throw InputError(spec_.name + ": the checkpoint does not belong to this case (" + what + ")");
+  };
+  if (s.particles.dimension != particles_.dimension) mismatch("another dimension");
+  if (s.particles.size() != particles_.size()) {
+    mismatch(std::to_string(s.particles.size()) + " particles, the case builds " +
+             std::to_string(particles_.size()));
+  }
+  std::size_t carriers = 0;
+  for_each_model(models_, [&](const char* category, auto* model) {
+    auto* carrier = dynamic_cast<CarriesFields*>(model);
+    if (!carrier) return;
+    ++carriers;
+    const auto found = s.model_fields.find(category);
+    if (found == s.model_fields.end()) mismatch(std::string("no fields of its ") + category + " model");
+    carrier->restore_carried_fields(found->second);
+  });
+  if (carriers != s.model_fields.size()) mismatch("fields of a model this case does not use");
+  particles_ = s.particles;
+  stats_ = s.statistics;
+  timer_.restore(s.phase_seconds);
+}
+
+}  // namespace mps

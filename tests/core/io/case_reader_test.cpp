@@ -1,0 +1,107 @@
+// The case reader refuses what it does not know, naming the key and the choices.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/case_reader.hpp"
+#include "model/errors.hpp"
+
+namespace {
+
+nlohmann::json minimal_case() {
+  return nlohmann::json::parse(R"({
+    "dimension": 2, "l0": 0.05,
+    "time": {"dt": 0.001, "end": 0.01},
+    "geometry": {"tanks": [{"min": [0, 0], "max": [1, 1]}], "fluid_boxes": [{"min": [0, 0], "max": [0.5, 0.5]}]}
+  })");
+}
+
+std::string error_of(const nlohmann::json& document) {
+  try {
+    mps::parse_case(document, "case.json");
+  } catch (const mps::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CaseReader, ReadsAMinimalCaseWithDefaults) {
+  const mps::CaseSpec spec = mps::parse_case(minimal_case(), "case.json");
+  EXPECT_EQ(spec.dimension, 2);
+  EXPECT_DOUBLE_EQ(spec.l0, 0.05);
+  EXPECT_EQ(spec.solver.pressure, "pnd");
+  EXPECT_DOUBLE_EQ(spec.physics.gravity.y(), -9.81);
+  ASSERT_EQ(spec.tanks.size(), 1u);
+}
+
+TEST(CaseReader, RefusesAnUnknownKeyNamingItsPath) {
+  auto c = minimal_case();
+  c["time"]["ennd"] = 1.0;
+  EXPECT_EQ(error_of(c), "case.json: time.ennd: unknown key (not part of the case format; check its spelling)");
+}
+
+TEST(CaseReader, RefusesAnUnknownNameListingTheValidOnes) {
+  auto c = minimal_case();
+  c["solver"]["gradient"] = "steepest";
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find("solver.gradient: unknown name 'steepest' (valid: "), std::string::npos) << message;
+  EXPECT_NE(message.find("pmin"), std::string::npos) << message;
+}
+
+TEST(CaseReader, RefusesANegativeSpacing) {
+  auto c = minimal_case();
+  c["l0"] = -0.01;
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find("case.json: l0: -0.01 is out of range (must be > 0"), std::string::npos) << message;
+}
+
+TEST(CaseReader, ReadsTheGravityRampTimeAndRefusesANegativeOne) {
+  auto c = minimal_case();
+  EXPECT_DOUBLE_EQ(mps::parse_case(c, "case.json").physics.gravity_ramp_time, 0.0);  // default: at once
+  c["physics"]["gravity_ramp_time"] = 0.5;
+  EXPECT_DOUBLE_EQ(mps::parse_case(c, "case.json").physics.gravity_ramp_time, 0.5);
+  c["physics"]["gravity_ramp_time"] = -1.0;
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find("case.json: physics.gravity_ramp_time: -1.0 is out of range (must be >= 0"), std::string::npos)
+      << message;
+}
+
+TEST(CaseReader, RefusesVectorsOfTheWrongDimension) {
+  auto c = minimal_case();
+  c["geometry"]["fluid_boxes"][0]["min"] = {0, 0, 0};
+  EXPECT_NE(error_of(c).find("geometry.fluid_boxes.0.min"), std::string::npos);
+}
+
+class CaseFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = ::testing::TempDir() + "/case_reader_test.json";
+    std::ofstream(path_) << minimal_case().dump();
+  }
+  std::string path_;
+};
+
+TEST_F(CaseFile, SetOverridesADottedKey) {
+  const mps::CaseSpec spec = mps::read_case({path_, "", {"time.end=0.5", "solver.linear_solver.name=cholmod"}});
+  EXPECT_DOUBLE_EQ(spec.time.end, 0.5);
+  EXPECT_EQ(spec.solver.linear_solver.name, "cholmod");
+}
+
+TEST_F(CaseFile, SetOnAnUnknownPathIsAnError) {
+  EXPECT_THROW(mps::read_case({path_, "", {"time.ennd=0.5"}}), mps::InputError);
+  EXPECT_THROW(mps::read_case({path_, "", {"geometry.fluid_boxes.3.min=[0,0]"}}), mps::InputError);
+}
+
+TEST_F(CaseFile, APresetSetsTheSolver) {
+  const mps::CaseSpec spec = mps::read_case({path_, "paper-original", {}});
+  EXPECT_EQ(spec.solver.gradient, "sanchez_mondragon");
+  EXPECT_EQ(spec.solver.lambda, "corrected");
+  EXPECT_DOUBLE_EQ(spec.time.dt, 0.0014);
+  EXPECT_THROW(mps::read_case({path_, "paper-nothing", {}}), mps::InputError);
+}
+
+TEST(CaseReaderFile, AMissingFileIsAnInputError) {
+  EXPECT_THROW(mps::read_case({"/nonexistent/case.json", "", {}}), mps::InputError);
+}
+
+}  // namespace
