@@ -251,15 +251,11 @@ void refuse_options_the_pressure_ignores(const JsonFields& solver, const std::st
 }
 
 void read_solver(JsonFields solver, SolverSpec& s) {
-  s.kernel = solver.name("kernel", s.kernel, catalogue_names("kernel"));
-  s.gradient = solver.name("gradient", s.gradient, catalogue_names("gradient"));
-  s.laplacian = solver.name("laplacian", s.laplacian, catalogue_names("laplacian"));
-  s.pressure = solver.name("pressure", s.pressure, catalogue_names("pressure"));
-  s.lambda = solver.name("lambda", s.lambda, catalogue_names("lambda"));
-  s.free_surface = solver.name("free_surface", s.free_surface, catalogue_names("free_surface"));
-  s.turbulence = solver.name("turbulence", s.turbulence, catalogue_names("turbulence"));
-  s.collision = solver.name("collision", s.collision, catalogue_names("collision"));
-  s.wall_pressure = solver.name("wall_pressure", s.wall_pressure, catalogue_names("wall_pressure"));
+  for (const auto& category : catalogue()) {
+    if (category.key != "solver." + category.name) continue;  // in an object of its own: below
+    std::string& choice = category.choice(s);
+    choice = solver.name(category.name, choice, catalogue_names(category.name));
+  }
   s.collision_distance = solver.number("collision_distance", s.collision_distance, 0.0, 1.0, true);
   s.restitution = solver.number("restitution", s.restitution, 0.0, 1.0);
   s.beta = solver.number("beta", s.beta, 0.0, 1.0, true);

@@ -48,10 +48,10 @@ struct Registry {
     }
     throw InputError("solver." + category + ": unknown name '" + name + "'");
   }
-  CatalogueCategory listing() const {
-    CatalogueCategory c{category, {}};
-    for (const auto& e : entries) c.entries.push_back({e.name, e.description});
-    return c;
+  std::vector<CatalogueEntry> listing() const {
+    std::vector<CatalogueEntry> listed;
+    for (const auto& e : entries) listed.push_back({e.name, e.description});
+    return listed;
   }
 };
 
@@ -247,13 +247,28 @@ const Registry<LinearSolver>& linear_solvers() {
   return r;
 }
 
+// A category whose choice is the SolverSpec member of its name (solver.<name> in the case file).
+template <typename T>
+CatalogueCategory category(const Registry<T>& registry, std::string SolverSpec::*member) {
+  return {registry.category, "solver." + registry.category, member, registry.listing()};
+}
+
 }  // namespace
 
 const std::vector<CatalogueCategory>& catalogue() {
   static const std::vector<CatalogueCategory> all = {
-      kernels().listing(),   gradients().listing(),     laplacians().listing(),  pressures().listing(),
-      lambdas().listing(),   free_surfaces().listing(), turbulences().listing(), collisions().listing(),
-      linear_solvers().listing(), wall_pressures().listing(),
+      category(kernels(), &SolverSpec::kernel),
+      category(gradients(), &SolverSpec::gradient),
+      category(laplacians(), &SolverSpec::laplacian),
+      category(pressures(), &SolverSpec::pressure),
+      category(lambdas(), &SolverSpec::lambda),
+      category(free_surfaces(), &SolverSpec::free_surface),
+      category(turbulences(), &SolverSpec::turbulence),
+      category(collisions(), &SolverSpec::collision),
+      // The linear solver is an object of its own in the case file ({"name": ..., "tolerance": ...}).
+      {linear_solvers().category, "solver.linear_solver.name",
+       [](SolverSpec& s) -> std::string& { return s.linear_solver.name; }, linear_solvers().listing()},
+      category(wall_pressures(), &SolverSpec::wall_pressure),
   };
   return all;
 }

@@ -93,16 +93,16 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
 
 std::vector<std::pair<std::string, std::string>> Simulation::active_models() const {
   const SolverSpec& s = spec_.solver;
-  std::vector<std::pair<std::string, std::string>> models = {
-      {"kernel", s.kernel},       {"gradient", s.gradient}, {"laplacian", s.laplacian},
-      {"pressure", s.pressure},   {"lambda", s.lambda},     {"free_surface", s.free_surface},
-      {"turbulence", models_.turbulence ? s.turbulence : "none"},
-      {"collision", models_.collision ? s.collision : "none"},
-      {"wall_pressure", models_.wall_pressure ? s.wall_pressure : "solved"}};
-  if (models_.pressure->solves_linear_system()) {
-    models.emplace_back("linear_solver", s.linear_solver.name + " (" + s.linear_solver.preconditioner + ")");
-    models.emplace_back("poisson_moment", s.poisson_moment);
+  const bool solves = models_.pressure->solves_linear_system();
+  std::vector<std::pair<std::string, std::string>> models;
+  for (const auto& category : catalogue()) {
+    if (category.name != "linear_solver") {
+      models.emplace_back(category.name, category.chosen(s));
+    } else if (solves) {  // the linear solver, with its preconditioner, only where a system is solved
+      models.emplace_back(category.name, category.chosen(s) + " (" + s.linear_solver.preconditioner + ")");
+    }
   }
+  if (solves) models.emplace_back("poisson_moment", s.poisson_moment);
   return models;
 }
 

@@ -3,25 +3,10 @@
 
 #include "model/carried_fields.hpp"
 #include "model/errors.hpp"
+#include "stepping/catalogue.hpp"
 #include "stepping/simulation.hpp"
 
 namespace mps {
-
-namespace {
-
-// The models that may carry fields, by their catalogue category (the key in SimulationState).
-template <typename Visit>
-void for_each_model(const SolverModels& models, Visit visit) {
-  visit("gradient", models.gradient.get());
-  visit("laplacian", models.laplacian.get());
-  visit("pressure", models.pressure.get());
-  visit("lambda", models.lambda.get());
-  visit("free_surface", models.free_surface.get());
-  visit("collision", models.collision.get());
-  visit("turbulence", models.turbulence.get());
-}
-
-}  // namespace
 
 SimulationState Simulation::state() const {
   SimulationState s;

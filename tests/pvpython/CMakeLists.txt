@@ -18,6 +18,9 @@ add_test(NAME pv.earlier_time_reproduces_frame
 add_test(NAME pv.bad_input_gives_empty_output
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_gives_empty_output.py
           ${plugin} ${small_dam_break})
+add_test(NAME pv.model_choices_follow_the_catalogue
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/model_choices_follow_the_catalogue.py
+          ${plugin} $<TARGET_FILE:mps> ${small_dam_break} ${MPS_TEST_OUTPUT}/pv_model_choices_follow_the_catalogue)
 add_test(NAME pv.particle_layers_match_mps_particles
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/particle_layers_match_mps_particles.py
           ${plugin} $<TARGET_FILE:mps> ${MPS_TEST_OUTPUT}/pv_particle_layers_match_mps_particles)
@@ -27,5 +30,6 @@ add_test(NAME pv.case_script_renders
           ${MPS_TEST_OUTPUT}/pv_case_script_renders)
 # One thread each: the machine is small and the tests compare bit for bit.
 set_tests_properties(pv.simulation_matches_mps_run pv.adaptive_time_step_matches_mps_run pv.earlier_time_reproduces_frame
-  pv.bad_input_gives_empty_output pv.particle_layers_match_mps_particles pv.case_script_renders
+  pv.bad_input_gives_empty_output pv.model_choices_follow_the_catalogue pv.particle_layers_match_mps_particles
+  pv.case_script_renders
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)

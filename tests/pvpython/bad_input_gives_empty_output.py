@@ -29,6 +29,7 @@ def refused(prop, bad, good):
 
 
 for prop, bad, good in (("Kernel", "no_such_kernel", "(case)"),
+                        ("WallPressure", "no_such_wall_pressure", "(case)"),
                         ("CaseFile", case_file + ".missing", case_file),
                         ("Overrides", ["time.no_such_key=1"], [f"time.output_interval={tiny.INTERVAL}"])):
     refused(prop, bad, good)

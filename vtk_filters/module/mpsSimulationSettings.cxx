@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "stepping/catalogue.hpp"
+
 const char* const mpsKeepCaseChoice = "(case)";
 
 namespace {
@@ -19,9 +21,10 @@ std::string assignment(const std::string& key, double value) {
 }  // namespace
 
 std::string mpsChoiceKey(const std::string& category) {
-  // The linear solver is an object in the case file ({"name": ..., "tolerance": ...}).
-  if (category == "linear_solver") return "solver.linear_solver.name";
-  return "solver." + category;
+  for (const auto& c : mps::catalogue()) {
+    if (c.name == category) return c.key;
+  }
+  return "solver." + category;  // no such category: the case reader refuses the key, naming it
 }
 
 mps::CaseRequest mpsSimulationSettings::Request() const {

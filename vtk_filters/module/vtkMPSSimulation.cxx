@@ -16,7 +16,6 @@
 #include <iterator>
 #include <map>
 
-#include "stepping/catalogue.hpp"
 #include "mpsCaseLoader.h"
 #include "mpsParticlePolyData.h"
 #include "mpsSimulationSettings.h"
@@ -32,7 +31,7 @@ struct vtkMPSSimulation::Internals {
   std::string SimulationKey;                           // the settings' key the simulation was built with
   std::map<double, mps::SimulationState> Checkpoints;  // by output time
   double At = 0.0;                                     // the output time the simulation is at
-  std::map<std::string, vtkSmartPointer<vtkStringArray>> NameLists;
+  vtkSmartPointer<vtkStringArray> PresetNames;
 
   // Builds the case again when the settings changed (or after a failure).
   void EnsureOpen() {
@@ -74,15 +73,6 @@ struct vtkMPSSimulation::Internals {
     if (bytes_each * static_cast<double>(this->Checkpoints.size() + 1) > kCheckpointBudgetBytes) return;
     this->Checkpoints.emplace(this->At, this->Simulation->state());
   }
-  vtkStringArray* NameList(const std::string& list, const std::vector<std::string>& names) {
-    auto& array = this->NameLists[list];
-    if (!array) {
-      array = vtkSmartPointer<vtkStringArray>::New();
-      array->InsertNextValue(mpsKeepCaseChoice);
-      for (const auto& name : names) array->InsertNextValue(name);
-    }
-    return array;
-  }
 };
 
 namespace {
@@ -123,14 +113,14 @@ void vtkMPSSimulation::SetChoice(const char* category, const char* name) {
   set_if_changed(this->State->Settings.Choices[text(category)], text(name), this);
 }
 
-vtkStringArray* vtkMPSSimulation::ChoiceNames(const char* category) {
-  return this->State->NameList(category, mps::catalogue_names(category));
-}
-
 vtkStringArray* vtkMPSSimulation::GetPresetNames() {
-  std::vector<std::string> names;
-  for (const auto& preset : mps::presets()) names.push_back(preset.name);
-  return this->State->NameList("(presets)", names);
+  auto& names = this->State->PresetNames;
+  if (!names) {
+    names = vtkSmartPointer<vtkStringArray>::New();
+    names->InsertNextValue(mpsKeepCaseChoice);
+    for (const auto& preset : mps::presets()) names->InsertNextValue(preset.name);
+  }
+  return names;
 }
 
 void vtkMPSSimulation::SetL0(double value) { set_if_changed(this->State->Settings.L0, value, this); }

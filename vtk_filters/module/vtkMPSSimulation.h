@@ -44,30 +44,12 @@ class MPSFILTERS_EXPORT vtkMPSSimulation : public vtkPolyDataAlgorithm {
   void SetPreset(const char* name);
   const char* GetPreset() const;
 
-  /// Catalogue choices (DESIGN.md names); "" or "(case)" keeps the case's.
-  void SetKernel(const char* name) { this->SetChoice("kernel", name); }
-  void SetGradient(const char* name) { this->SetChoice("gradient", name); }
-  void SetLaplacian(const char* name) { this->SetChoice("laplacian", name); }
-  void SetPressure(const char* name) { this->SetChoice("pressure", name); }
-  void SetLambda(const char* name) { this->SetChoice("lambda", name); }
-  void SetFreeSurface(const char* name) { this->SetChoice("free_surface", name); }
-  void SetTurbulence(const char* name) { this->SetChoice("turbulence", name); }
-  void SetCollision(const char* name) { this->SetChoice("collision", name); }
-  void SetLinearSolver(const char* name) { this->SetChoice("linear_solver", name); }
+  /// A model of the catalogue: `category` as `mps list` names it (kernel, ..., wall_pressure), `name`
+  /// one of its models; "" or "(case)" keeps the case's. The plugin's drop-downs (Kernel, ...,
+  /// WallPressure) call it with their category (vtk_filters/plugin/model_choice_properties.cxx).
   void SetChoice(const char* category, const char* name);
-
-  /// The valid entries of each drop-down list: "(case)" then the catalogue's names.
-  vtkStringArray* GetKernelNames() { return this->ChoiceNames("kernel"); }
-  vtkStringArray* GetGradientNames() { return this->ChoiceNames("gradient"); }
-  vtkStringArray* GetLaplacianNames() { return this->ChoiceNames("laplacian"); }
-  vtkStringArray* GetPressureNames() { return this->ChoiceNames("pressure"); }
-  vtkStringArray* GetLambdaNames() { return this->ChoiceNames("lambda"); }
-  vtkStringArray* GetFreeSurfaceNames() { return this->ChoiceNames("free_surface"); }
-  vtkStringArray* GetTurbulenceNames() { return this->ChoiceNames("turbulence"); }
-  vtkStringArray* GetCollisionNames() { return this->ChoiceNames("collision"); }
-  vtkStringArray* GetLinearSolverNames() { return this->ChoiceNames("linear_solver"); }
+  /// The valid entries of the Preset drop-down: "(case)" then the presets' names.
   vtkStringArray* GetPresetNames();
-  vtkStringArray* ChoiceNames(const char* category);
 
   /// Particle spacing l0 [m], time step dt [s] (with AdaptiveTimeStep, the largest: time.adaptive.max_dt),
   /// end time [s]; <= 0 keeps the case's.

@@ -1,7 +1,7 @@
 <!-- Server-manager XML of the MPS plugin: the proxies that pvpython scripts and
      the ParaView GUI see (DESIGN.md contract: MPSSimulation, MPSWallPressureProbe; MPSParticleLayers of issue 6).
-     The drop-down lists are filled from the solver's catalogue at run time
-     (Get*Names), so they never go stale when the catalogue grows. -->
+     The build writes the plugin's copy (model_choice_properties.cxx): the model drop-downs come from the
+     solver's catalogue, its categories and their names, so they never go stale when the catalogue grows. -->
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <SourceProxy name="MPSSimulation" class="vtkMPSSimulation" label="MPS Simulation">
@@ -24,87 +24,7 @@
         </StringListDomain>
         <Documentation>A preset of the catalogue (mps list); (case) keeps the case's.</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="KernelNames" command="GetKernelNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Kernel" command="SetKernel" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="KernelNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.kernel: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="GradientNames" command="GetGradientNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Gradient" command="SetGradient" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="GradientNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.gradient: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="LaplacianNames" command="GetLaplacianNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Laplacian" command="SetLaplacian" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="LaplacianNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.laplacian: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="PressureNames" command="GetPressureNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Pressure" command="SetPressure" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="PressureNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.pressure: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="LambdaNames" command="GetLambdaNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Lambda" command="SetLambda" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="LambdaNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.lambda: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="FreeSurfaceNames" command="GetFreeSurfaceNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="FreeSurface" command="SetFreeSurface" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="FreeSurfaceNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.free_surface: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="TurbulenceNames" command="GetTurbulenceNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Turbulence" command="SetTurbulence" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="TurbulenceNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.turbulence: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="CollisionNames" command="GetCollisionNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="Collision" command="SetCollision" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="CollisionNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.collision: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="LinearSolverNames" command="GetLinearSolverNames" information_only="1">
-        <StringArrayHelper/>
-      </StringVectorProperty>
-      <StringVectorProperty name="LinearSolver" command="SetLinearSolver" number_of_elements="1" default_values="(case)">
-        <StringListDomain name="list">
-          <RequiredProperties><Property name="LinearSolverNames" function="ArrayList"/></RequiredProperties>
-        </StringListDomain>
-        <Documentation>solver.linear_solver: a catalogue name (mps list); (case) keeps the case's choice.</Documentation>
-      </StringVectorProperty>
+      <!-- @MPS_MODEL_CHOICES@ the build writes a drop-down per catalogue category here (Kernel ... WallPressure) -->
       <DoubleVectorProperty name="L0" command="SetL0" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Particle spacing l0 [m]; 0 keeps the case's.</Documentation>

@@ -5,6 +5,7 @@
 
 #include "io/case_reader.hpp"
 #include "model/errors.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace {
 
@@ -46,6 +47,23 @@ TEST(CaseReader, RefusesAnUnknownNameListingTheValidOnes) {
   const std::string message = error_of(c);
   EXPECT_NE(message.find("solver.gradient: unknown name 'steepest' (valid: "), std::string::npos) << message;
   EXPECT_NE(message.find("pmin"), std::string::npos) << message;
+}
+
+// The catalogue's list of categories is the reader's: each category's choice is read from its
+// key (solver.linear_solver.name among them) into the SolverSpec member the catalogue names.
+TEST(CaseReader, ReadsEveryCatalogueCategoryFromItsKey) {
+  for (const auto& category : mps::catalogue()) {
+    const std::string name = category.entries.back().name;
+    ASSERT_NE(name, category.chosen(mps::SolverSpec{})) << category.key << ": the test needs a name not the default";
+    auto c = minimal_case();
+    nlohmann::json* at = &c;
+    std::string key = category.key;
+    for (std::size_t dot; (dot = key.find('.')) != std::string::npos; key.erase(0, dot + 1)) {
+      at = &(*at)[key.substr(0, dot)];
+    }
+    (*at)[key] = name;
+    EXPECT_EQ(category.chosen(mps::parse_case(c, "case.json").solver), name) << category.key;
+  }
 }
 
 TEST(CaseReader, RefusesANegativeSpacing) {
