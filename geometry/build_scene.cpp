@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "model/errors.hpp"
-#include "scene/lattice_scene.hpp"
 #include "particle_layers.hpp"
+#include "scene/lattice_scene.hpp"
 #include "shape_loader.hpp"
 
 namespace mps::geometry {

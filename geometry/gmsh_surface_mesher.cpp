@@ -5,8 +5,8 @@
 #include <functional>
 #include <unordered_map>
 
-#include "model/errors.hpp"
 #include "gmsh_session.hpp"
+#include "model/errors.hpp"
 
 namespace mps::geometry {
 

@@ -4,8 +4,8 @@
 #pragma once
 #include <vector>
 
-#include "model/case_spec.hpp"
 #include "io/run_limits.hpp"
+#include "model/case_spec.hpp"
 
 namespace mps::geometry {
 

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/errors.hpp"
 #include "gmsh_surface_mesher.hpp"
 #include "mesh_file_check.hpp"
+#include "model/errors.hpp"
 
 namespace mps::geometry {
 

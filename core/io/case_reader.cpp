@@ -6,10 +6,10 @@
 #include <limits>
 #include <sstream>
 
-#include "stepping/catalogue.hpp"
-#include "model/errors.hpp"
 #include "io/json_fields.hpp"
 #include "io/presets.hpp"
+#include "model/errors.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace mps {
 

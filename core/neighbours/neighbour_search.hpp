@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "kernels/kernel.hpp"
-#include "parallel/particle_shares.hpp"
 #include "model/particles.hpp"
+#include "parallel/particle_shares.hpp"
 #include "parallel/uninitialised_allocator.hpp"
 
 namespace mps {

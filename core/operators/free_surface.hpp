@@ -1,9 +1,9 @@
 // Free-surface rules: which particles get the Dirichlet condition p = 0.
 #pragma once
+#include "model/particles.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "operators/operator_scale.hpp"
 #include "parallel/particle_shares.hpp"
-#include "model/particles.hpp"
 
 namespace mps {
 

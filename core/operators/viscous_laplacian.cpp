@@ -1,7 +1,7 @@
 #include "operators/viscous_laplacian.hpp"
 
-#include "parallel/particle_shares.hpp"
 #include "kernels/reference_values.hpp"
+#include "parallel/particle_shares.hpp"
 
 namespace mps {
 

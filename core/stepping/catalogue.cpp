@@ -5,7 +5,6 @@
 #include <map>
 
 #include "collision/dynamic_stabilisation.hpp"
-#include "model/errors.hpp"
 #include "kernels/kernel_cubic_spline.hpp"
 #include "kernels/kernel_gaussian.hpp"
 #include "kernels/kernel_koshizuka.hpp"
@@ -13,6 +12,7 @@
 #include "kernels/kernel_shakibaeinia.hpp"
 #include "linear_solvers/linear_solver_cholmod.hpp"
 #include "linear_solvers/linear_solver_iterative.hpp"
+#include "model/errors.hpp"
 #include "pressure/poisson_pressure.hpp"
 #include "pressure/poisson_source_divergence.hpp"
 #include "pressure/poisson_source_highorder.hpp"

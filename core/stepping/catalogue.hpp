@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "model/case_spec.hpp"
 #include "collision/collision_model.hpp"
-#include "operators/free_surface.hpp"
 #include "kernels/kernel.hpp"
+#include "model/case_spec.hpp"
+#include "operators/free_surface.hpp"
 #include "operators/lambda_model.hpp"
-#include "pressure/pressure_formulation.hpp"
 #include "operators/pressure_gradient.hpp"
-#include "turbulence/turbulence_model.hpp"
 #include "operators/viscous_laplacian.hpp"
+#include "pressure/pressure_formulation.hpp"
 #include "pressure/wall_pressure.hpp"
+#include "turbulence/turbulence_model.hpp"
 
 namespace mps {
 

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/errors.hpp"
-#include "stepping/gravity_ramp.hpp"
-#include "parallel/loop_schedule.hpp"
 #include "kernels/reference_values.hpp"
+#include "model/errors.hpp"
+#include "parallel/loop_schedule.hpp"
 #include "scene/scene_builder.hpp"
+#include "stepping/gravity_ramp.hpp"
 #include "stepping/time_step_limits.hpp"
 
 namespace mps {

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "model/case_spec.hpp"
-#include "stepping/catalogue.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "operators/operator_scale.hpp"
 #include "parallel/particle_shares.hpp"
-#include "stepping/phase_timer.hpp"
 #include "probes/probes.hpp"
+#include "stepping/catalogue.hpp"
+#include "stepping/phase_timer.hpp"
 
 namespace mps {
 

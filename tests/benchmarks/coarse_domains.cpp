@@ -14,8 +14,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "linear_solvers/coarse_solver_by_domains.hpp"
 #include "grid_operator.hpp"
+#include "linear_solvers/coarse_solver_by_domains.hpp"
 
 namespace {
 

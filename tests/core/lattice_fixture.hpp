@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "kernels/kernel_koshizuka.hpp"
+#include "kernels/reference_values.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "operators/operator_scale.hpp"
-#include "kernels/reference_values.hpp"
 
 struct LatticeBlock {
   mps::Particles particles;

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "io/case_reader.hpp"
-#include "model/errors.hpp"
 #include "io/run_limits.hpp"
+#include "model/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -16,10 +16,10 @@
 #include <iterator>
 #include <map>
 
+#include "io/presets.hpp"
 #include "mpsCaseLoader.h"
 #include "mpsParticlePolyData.h"
 #include "mpsSimulationSettings.h"
-#include "io/presets.hpp"
 
 // In-memory checkpoints (mps::SimulationState, which core restores bit for bit)
 // are kept at the output times reached, up to this many bytes of particles.

@@ -3,9 +3,9 @@
 #include <iomanip>
 #include <iostream>
 
-#include "stepping/catalogue.hpp"
 #include "commands.h"
 #include "io/presets.hpp"
+#include "stepping/catalogue.hpp"
 
 int mps_list(const std::vector<std::string>& args) {
   const bool as_json = !args.empty() && args[0] == "--json";

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "build_scene.hpp"
 #include "commands.h"
 #include "model/errors.hpp"
 #include "mpsParticlePolyData.h"
-#include "build_scene.hpp"
 
 namespace {
 

@@ -13,18 +13,18 @@
 #include <sstream>
 #include <string>
 
-#include "io/case_reader.hpp"
 #include "commands.h"
-#include "model/errors.hpp"
+#include "io/case_reader.hpp"
 #include "malloc_policy.h"
+#include "model/errors.hpp"
 #include "mpsCaseLoader.h"
 #include "mpsRunOutput.h"
 #include "probe_sampler.h"
 #include "progress_line.h"
 #include "run_checkpoints.h"
 #include "run_summary.h"
-#include "stop_signal.h"
 #include "stepping/simulation.hpp"
+#include "stop_signal.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "stepping/catalogue.hpp"
 #include "kernels/reference_values.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "linear_solvers/coarse_solver_by_domains.hpp"
 #include "grid_operator.hpp"
+#include "linear_solvers/coarse_solver_by_domains.hpp"
 
 namespace {
 

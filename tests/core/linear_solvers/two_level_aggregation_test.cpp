@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "io/case_reader.hpp"
-#include "linear_solvers/cell_aggregation.hpp"
 #include "kernels/kernel_lee.hpp"
 #include "lattice_fixture.hpp"
+#include "linear_solvers/cell_aggregation.hpp"
 #include "linear_solvers/linear_solver_iterative.hpp"
 #include "linear_solvers/preconditioner_two_level_aggregation.hpp"
 #include "stepping/simulation.hpp"

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "stepping/catalogue.hpp"
 #include "lattice_fixture.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "stepping/catalogue.hpp"
 #include "lattice_fixture.hpp"
 #include "operators/viscous_laplacian.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace {
 

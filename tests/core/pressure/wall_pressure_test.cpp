@@ -10,11 +10,11 @@
 
 #include "lattice_fixture.hpp"
 #include "linear_solvers/linear_solver_iterative.hpp"
-#include "stepping/phase_timer.hpp"
+#include "operators/pressure_gradient.hpp"
 #include "pressure/poisson_pressure.hpp"
 #include "pressure/poisson_source_divergence.hpp"
-#include "operators/pressure_gradient.hpp"
 #include "pressure/wall_pressure.hpp"
+#include "stepping/phase_timer.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "io/case_reader.hpp"
-#include "stepping/catalogue.hpp"
 #include "model/errors.hpp"
+#include "stepping/catalogue.hpp"
 
 namespace {
 
