@@ -19,7 +19,7 @@
 // the separator is a column of cells across the fluid; a cut in two across a 3D box's longest extent
 // has s <= n^(2/3) and keeps its domains: on this 2-core machine two domains factorise 1.6-2.4x and
 // solve 1.5-2.5x faster than one on 3D blocks of 864 to 27,000 unknowns (build/bin/coarse_domains,
-// README "Two domains in 3D").
+// docs/performance.md, "Tools").
 #pragma once
 #include <Eigen/Dense>
 #include <Eigen/Sparse>

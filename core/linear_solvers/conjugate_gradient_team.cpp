@@ -14,9 +14,8 @@ namespace mps {
 
 namespace {
 // (A v)_i as Eigen's row-major product forms it: one running sum in the row's order. Two terms a
-// turn (the same adds in the same order, so the same sums): the loop of one term a turn ran a
-// quarter slower at some addresses in the library than at others (README "Balanced ends of the
-// loops, and the product's loop").
+// turn (the same adds in the same order, so the same sums): the loop of one term a turn ran
+// slower at some addresses in the library than at others (commit cacfc63's message).
 double row_times(const SparseMatrix& a, const Eigen::VectorXd& v, int i) {
   const int* inner = a.innerIndexPtr();
   const double* values = a.valuePtr();

@@ -177,7 +177,7 @@ void TwoLevelAggregationPreconditioner::apply_in_team(const Eigen::VectorXd& r, 
   // first); the other blocks' z_j are still 0. On T threads the block's z is zeroed first, by
   // stores that do not wait on one another: where the host puts the two CPUs on separate caches the
   // sweep, a chain of dependent rows, stalled on getting its lines of z to write to, and the pressure
-  // solve on two threads took 5-10 % longer (README "The sweep's stores"). The copy that the other
+  // solve on two threads took 5 % longer (commit dcbc45e's message). The copy that the other
   // blocks read is made after the sweep, out of the chain (measured only together with the zeroing).
   if (threads > 1) std::fill(x + begin, x + end, 0.0);
   for (int i = begin; i < end; ++i) {

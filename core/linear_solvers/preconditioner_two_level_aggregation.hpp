@@ -29,8 +29,8 @@
 // break's pressures), depend on T. The coarse solve is exact on any T (to rounding). Before the
 // domains, thread 0 factorised A_c and solved with it while the others waited; with two domains the
 // pressure solve of the 2D dam break at l0 0.006 (about 2,300 coarse unknowns, a separator of one column)
-// went from 9.7 to 8.5 ms a step on two threads of this 2-core machine (solver_benchmark.py's
-// "solve [ms/step]", README "Two domains for the coarse solve").
+// went from 9.7 to 8.5 ms a step on two threads of this 2-core machine (solver_benchmark.py --no-3d
+// --l0 0.006, its "solve [ms/step]", on 3a3fd42 against bb36b99).
 //
 // Used as Eigen's preconditioner type: set_aggregates(), then ConjugateGradient::compute(A) calls
 // compute(A), which keeps a view of A (A must outlive the solve) and factorises A_c. The catalogue's

@@ -6,11 +6,11 @@
 //
 // Static keeps each particle on the same thread from loop to loop, so that the fields a thread
 // writes in one loop are in its own core's cache when it reads them in the next: on this 2-core
-// machine 3.5 % more particle-steps a second than dynamic chunks of 256 on two threads (README,
-// "Speed, time step and blow-ups", with the command). On a host whose cores run at unequal speeds
+// machine 3.5 % more particle-steps a second than dynamic chunks of 256 on two threads (commit
+// 247e3c2's message). On a host whose cores run at unequal speeds
 // the shares follow, as they balance time; where the speeds change faster than from one run of a
-// loop to the next, OMP_SCHEDULE=dynamic,256 lets the threads take chunks as they finish (the
-// README's 2026-12-15 measurements).
+// loop to the next, OMP_SCHEDULE=dynamic,256 lets the threads take chunks as they finish (commit
+// 5344f16's message).
 // Each particle's result is computed the same way whichever thread takes it, so these loops'
 // results do not depend on the schedule.
 #pragma once

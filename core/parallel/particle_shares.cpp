@@ -9,8 +9,7 @@ namespace {
 // Half the way from `bound` to `balanced`, to the nearest unit (a particle, or a block of them),
 // and one unit where balanced lies more than half a unit away. Halfway steps rounded down stopped a
 // bound that had to move up as much as two units short: for fill_regions' 64 blocks
-// (neighbour_search.cpp) a few per cent of its time (README "Balanced ends of the loops, and the
-// product's loop").
+// (neighbour_search.cpp) a few per cent of its time (commit 36ec8e8's message).
 long halfway_step(long bound, double balanced) {
   const double gap = balanced - static_cast<double>(bound);
   const long step = std::lround(gap / 2.0);

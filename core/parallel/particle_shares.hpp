@@ -3,9 +3,8 @@
 // of its loop toward equal time on the threads (rebalance, from the times of the run before).
 // Equal numbers of particles are not equal work: the loops skip all but the fluid (or the fluid
 // and walls, or the pressure's unknowns), and a scene's particle order can put more of these in
-// one part (a tank's lattice numbered along x with the column at one end: at l0 0.012 the first
-// half holds 56 % of the fluid, README "Speed, time step and blow-ups" gives the command; the wall
-// rows under the surge lie in the second half). On equal
+// one part (a tank's lattice numbered along x with the column at one end: the first half holds
+// more of the fluid; the wall rows under the surge lie in the second half). On equal
 // shares the other thread waits at the end of each loop; one set for all loops evens out their sum
 // but not each loop. The ranges of different loops differ only near their bounds, so most
 // particles stay on one thread from loop to loop, their fields in that core's cache. Which

@@ -3,8 +3,8 @@
 // 2D, 9 in 3D, each a run of consecutive cells along x: NeighbourSearch::for_each_candidate), and
 // where the particles are numbered along x (the lattice scenes) each row's pairs come in increasing
 // order: the entries are a few sorted runs. These are merged pairwise, O(n log runs), where a sort is
-// O(n log n): on the 3D dam break's rows of about 125 entries the assembly takes 14 % less time
-// (README "Two domains in 3D, and serial work onto the threads").
+// O(n log n): on the 3D dam break's rows of about 125 entries the assembly is 15 % faster (commit
+// ef4c80f's message).
 // Any order comes out sorted: beyond kMaxRuns runs it is std::sort. Columns are distinct, so the
 // result is the same whichever way it is sorted.
 #pragma once

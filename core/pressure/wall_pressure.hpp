@@ -2,7 +2,7 @@
 // keeps the value of its own Poisson row (or eos); those rows lack the dummies' share, and above the
 // free surface the value is 0, so the wall is not the fluid's field continued: at the still tank's
 // corners a gradient exact for linear fields (standard_corrected) then pulls the fluid into the corner
-// and the tank blows up within 0.5 s (README, the 20 s still tank). Extrapolating the fluid's pressure
+// and the tank blows up within 0.5 s (commit 974be2a's message). Extrapolating the fluid's pressure
 // to the wall (Adami, Hu & Adams 2012, J. Comput. Phys. 231:7057, eq. 27, wall at rest) makes walls
 // and fluid one field.
 #pragma once
@@ -33,10 +33,11 @@ class WallPressure {
 //
 // in_poisson = false ("hydrostatic"): only the gradient reads it; the Poisson equation keeps the walls'
 // own rows, flat inside the wall (no dummy share), so the fluid's pressure that it solves for is not the
-// one whose continuation the gradient then sees: measured in the still tank (README), the floor-corner
-// particles drift into the corner at a steady 7 mm/s from the first step (standard_corrected, divergence,
-// gamma 0). in_poisson = true ("hydrostatic_poisson"): the Poisson equation's wall rows are the same
-// continuation, so that the hydrostatic field is its solution on the still lattice (poisson_pressure.hpp).
+// one whose continuation the gradient then sees: in the still tank the floor-corner particles drift into
+// the corner at a steady 7 mm/s from the first step (standard_corrected, divergence, gamma 0; commit
+// 86dea4d's message). in_poisson = true ("hydrostatic_poisson"): the Poisson equation's wall rows are
+// the same continuation, so that the hydrostatic field is its solution on the still lattice
+// (poisson_pressure.hpp).
 class WallPressureHydrostatic final : public WallPressure {
  public:
   explicit WallPressureHydrostatic(bool in_poisson = false) : in_poisson_(in_poisson) {}

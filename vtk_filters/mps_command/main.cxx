@@ -19,9 +19,9 @@ int main(int argc, char** argv) {
   // One malloc arena for every thread: with one per thread, the arrays the OpenMP threads allocate
   // and free each step (the coarse matrix's rows, sort buffers) sit in the second thread's own
   // heap, which the main thread's allocations cannot reuse. With this (and the aggregation reading
-  // positions in place) tests/benchmarks/solver_benchmark.py gives 990-994 B a particle on two
-  // threads at l0 0.003, 1006-1063 before (README, "Memory on two threads"). The steps allocate
-  // little, so the shared lock costs nothing measurable.
+  // positions in place) the dam break at l0 0.003 took 1000 B a particle on two threads, 1063
+  // before (commit a987170's message). The steps allocate little, so the shared lock costs
+  // nothing measurable.
   mallopt(M_ARENA_MAX, 1);
   if (argc < 2) {
     std::cerr << kUsage;

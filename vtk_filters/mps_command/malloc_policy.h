@@ -5,8 +5,10 @@
 // default glibc maps arrays above a threshold that it raises as such arrays are freed (up to
 // 32 MB) and gives the top of its heap back once 2x that is free: every step then faulted the
 // same arrays' pages in anew (21,000 to 49,000 page faults in the 143 steps of the dam break at l0
-// 0.006; 15,000 with the policy below, 3,000 of them the program's start: README, "Speed, time
-// step and blow-ups", gives the command).
+// 0.006; 15,000 with the policy below, 3,000 of them the program's start: `OMP_NUM_THREADS=1 perf
+// stat -e page-faults build/bin/mps run cases/dam_break_2d/case.json --preset paper-divergence --set
+// l0=0.006 --set time.dt=0.0007 --set time.end=0.1 --set time.output_interval=0.1 --out OUT --quiet`,
+// and `perf stat -e page-faults build/bin/mps list`).
 //
 // keep_step_arrays_on_the_heap(n) fixes the threshold at 32 bytes a particle and never trims the
 // heap: the step's short-lived arrays stay on the heap and reuse the pages of the step before,
