@@ -1,5 +1,5 @@
 # Benchmark tools (they assert nothing: not tests); solver_benchmark.py runs core_round_trip, the
-# others are run by hand (coarse_domains, team_barrier_cost: their commands are in the README).
+# others are run by hand (coarse_domains, team_barrier_cost: docs/performance.md, "Tools").
 find_package(Threads REQUIRED)
 add_executable(core_round_trip core_round_trip.cpp)
 target_link_libraries(core_round_trip PRIVATE Threads::Threads)

@@ -4,7 +4,8 @@
 // header's fall-back test: above 4 one domain is kept) and the fastest of five factorisations and
 // of five runs of ten solves, for each. Not a test: it asserts nothing.
 //
-// usage: coarse_domains [NX NY NZ ...]   (default: the blocks of README "Two domains in 3D";
+// usage: coarse_domains [NX NY NZ ...]   (default: nine blocks of 864 to 27,000 unknowns, six of
+//                                          them in docs/performance.md, "Tools";
 //                                          exit 2 on a size that is not a positive integer)
 #include <omp.h>
 

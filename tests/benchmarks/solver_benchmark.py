@@ -13,7 +13,7 @@ sharing nothing but the machine gets, the ceiling to read the solver's speedup a
 round the time for a cache line to go from one core to the other and back is measured
 (build/bin/core_round_trip, beside the mps given): on this virtual machine it is about 100 ns or
 about 400 ns depending on where the host puts the two virtual CPUs, and a small case's 2-thread
-speedup follows it (README, "Where the two-thread speedup goes").
+speedup follows it (docs/performance.md, "The 2D dam break: speed and scaling").
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]

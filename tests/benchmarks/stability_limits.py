@@ -3,7 +3,7 @@ dam break (cases/dam_break_2d/case_small.json) run over the dam break's whole va
 t* = t sqrt(g / H) = 7.5 (1.85 s for H = 0.6 m; the case file's own time.end is overridden), found by
 bisection on the Courant number C = dt U / l0, U = sqrt(2 g H) (the column's free-fall speed).
 The window's end, not the first impact on the far wall (~0.6 s): runs at limits found to 0.9 s blew up
-in the plunging second impact, at t = 1.34-1.78 s (README, 'Speed against accuracy', at d34c16e).
+in the plunging second impact, at t = 1.34-1.78 s (commit e5d7cee's message).
 
 A run is stable when all of these hold:
 - it completes: exit code 0, summary.json status "completed" (no NaN, no Courant number above 2,
@@ -19,7 +19,8 @@ A run is stable when all of these hold:
 
 Bisection takes stability as monotonic in dt: it keeps the largest stable C (lo) and the smallest
 unstable one (hi) until hi / lo <= --precision. It is not, near the limit: there the outcome
-alternates from one dt to the next (README, 'Stability limits'), and lo is one point of that band. Writes CSV (one row per run) and a summary CSV and PNG
+alternates from one dt to the next (docs/stability.md, 'The largest stable time step'), and lo is one
+point of that band. Writes CSV (one row per run) and a summary CSV and PNG
 (largest stable dt against l0, and as C). Not a test; its costs are those of a shared machine.
 
 usage: /usr/bin/python3 tests/benchmarks/stability_limits.py [--mps build/bin/mps]

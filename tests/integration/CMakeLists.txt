@@ -88,7 +88,8 @@ add_test(NAME integration.time_step_warnings_adaptive_dt_and_output_fields
 # Issue 7, stability at the extremes: H/l0 = 200, a drop on still water, a thin film running up a wall,
 # and the dam break at the dt just under and over the limit of tests/benchmarks/stability_limits.py.
 # paper-original, l0 = 0.04 m: every run sampled at C <= 0.42 was stable, every one at C >= 0.62 blew
-# up, and between them the outcome alternates from one C to the next (README, 'Stability limits'):
+# up, and between them the outcome alternates from one C to the next (docs/stability.md, 'The largest
+# stable time step'):
 # C = 0.36 and 0.70 lie outside that band.
 set(MPS_EXTREMES ${CMAKE_CURRENT_SOURCE_DIR}/extreme_cases)
 add_test(NAME integration.extremes_tall_column_h_over_l0_200
@@ -104,8 +105,8 @@ add_test(NAME integration.extremes_dt_just_under_and_over_the_limit
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes_check.py $<TARGET_FILE:mps>
           ${MPS_TEST_OUTPUT}/extremes dt_limit paper-original 0.04 0.36 0.70)
 # Still water for 20 s (cases/hydrostatic, l0 = 0.02 m, H/l0 = 30, water's viscosity): the fastest particle
-# of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (README, 'Speed, time step
-# and blow-ups', its still-tank paragraphs): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
+# of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (docs/stability.md,
+# 'Still water'): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
 # exact for linear pressure, the walls the same hydrostatic continuation in the Poisson equation and in the
 # gradient (hydrostatic_poisson; the floor corners otherwise drift in at 7 mm/s), and the hydrostatic
 # field's first moment on the Poisson equation's right-hand side (poisson_moment; without it the bulk's

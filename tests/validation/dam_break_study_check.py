@@ -7,10 +7,11 @@ paper-original and paper-divergence, each:
 - at 0.12 m on the right wall (P012, where PySPH's Buchner example reads P1: y = 0.2 H) against
   Buchner's P1: |arrival error| <= 1.5 x 0.3 in t*, |plateau error| <= 1.5 x 25 %;
 - at 0.16 m (P) the experiment's curve is not the reference: converged 2D solvers read it late
-  and low there (README, "The dam break against experiments": the incompressible delta-SPH of
-  De Courcy et al. 2024 at H/400 arrives at t* 2.85 with a plateau of 0.356 p*, TrixiParticles'
-  WCSPH and EDAC at H/400 at 2.82 with 0.350 and 0.354), so P is held to that converged
-  solution with the same widened bounds: |arrival - 2.85| <= 0.45, |plateau / 0.356 - 1| <= 37.5 %.
+  and low there (docs/validation.md, "What the experiment's curve is at 0.16 m": the
+  incompressible delta-SPH of De Courcy et al. 2024 at H/400 arrives at t* 2.85 with a plateau
+  of 0.356 p*, TrixiParticles' WCSPH and EDAC at H/400 at 2.82 with 0.350 and 0.354), so P is
+  held to that converged solution with the same widened bounds: |arrival - 2.85| <= 0.45,
+  |plateau / 0.356 - 1| <= 37.5 %.
 paper-wc is run and printed (the review's finding is judged on the issue, not asserted).
 
 usage: pvpython dam_break_study_check.py MPS OUT [--study-done]
