@@ -280,6 +280,7 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   s.linear_solver.tolerance = ls.number("tolerance", s.linear_solver.tolerance, 0.0, 0.1, true);
   s.linear_solver.max_iterations = ls.integer("max_iterations", s.linear_solver.max_iterations, 1, 1000000);
   s.linear_solver.warm_start = ls.boolean("warm_start", s.linear_solver.warm_start);
+  s.linear_solver.on_unconverged = ls.name("on_unconverged", s.linear_solver.on_unconverged, {"stop", "warn"});
   ls.finish();
   solver.finish();
 }

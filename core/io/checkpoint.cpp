@@ -8,7 +8,8 @@ namespace {
 
 constexpr char kMagic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '\0'};
 // Bump when the layout below changes: an older file is then refused, not misread.
-constexpr std::uint32_t kVersion = 2;  // 2: the statistics carry the adaptive time, dt and speed
+// 2: the statistics carry the adaptive time, dt and speed; 3: and the unconverged solves
+constexpr std::uint32_t kVersion = 3;
 
 void put_particles(BinaryRecordWriter& out, const Particles& p) {
   out.put<std::int32_t>(p.dimension);
@@ -51,6 +52,9 @@ void put_statistics(BinaryRecordWriter& out, const RunStatistics& s) {
   out.put(s.time);
   out.put(s.dt);
   out.put(s.max_speed);
+  out.put<std::int64_t>(s.unconverged_solves);
+  out.put(s.worst_unconverged_residual);
+  out.put<std::int64_t>(s.worst_unconverged_step);
 }
 
 RunStatistics get_statistics(BinaryRecordReader& in) {
@@ -65,7 +69,10 @@ RunStatistics get_statistics(BinaryRecordReader& in) {
   s.time = in.get<double>();
   s.dt = in.get<double>();
   s.max_speed = in.get<double>();
-  if (s.steps < 0) in.fail("a negative step count");
+  s.unconverged_solves = in.get<std::int64_t>();
+  s.worst_unconverged_residual = in.get<double>();
+  s.worst_unconverged_step = in.get<std::int64_t>();
+  if (s.steps < 0 || s.unconverged_solves < 0) in.fail("a negative step or solve count");
   return s;
 }
 

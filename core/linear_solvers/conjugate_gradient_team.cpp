@@ -108,6 +108,7 @@ SolveStats conjugate_gradient_team(const SparseMatrix& a, const Eigen::VectorXd&
       stats.iterations = iterations;
       stats.relative_residual = rhs_norm2 == 0.0 ? 0.0 : std::sqrt(residual_norm2 / rhs_norm2);
       stats.converged = stats.relative_residual <= tolerance;
+      if (!stats.converged) stats.failure = kIterationLimitReached;
     }
   }
   return stats;

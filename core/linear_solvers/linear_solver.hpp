@@ -21,11 +21,26 @@ struct LinearSystem {
   const std::vector<int>& particle_of_row;
 };
 
+// converged: the solve met its tolerance (an iterative solver) or factorised (a direct one). When it
+// did not, failure says why and what to change, and relative_residual is that of the x it leaves
+// (the first guess where no solve ran).
 struct SolveStats {
   int iterations = 0;
   double relative_residual = 0.0;
   bool converged = true;
+  const char* failure = "";
 };
+
+// The failure of an iterative solve that stopped at max_iterations above its tolerance.
+inline constexpr const char* kIterationLimitReached =
+    "it reached its iteration limit (raise solver.linear_solver.max_iterations, use a stronger "
+    "solver.linear_solver.preconditioner, or a smaller time.dt)";
+
+// |A x - b| / |b| (0 for b = 0).
+inline double relative_residual(const LinearSystem& system, const Eigen::VectorXd& x) {
+  const double norm_b = system.rhs.norm();
+  return norm_b > 0.0 ? (system.matrix * x - system.rhs).norm() / norm_b : 0.0;
+}
 
 class LinearSolver {
  public:

@@ -5,21 +5,28 @@
 namespace mps {
 
 SolveStats LinearSolverCholmod::solve(const LinearSystem& system, Eigen::VectorXd& x) {
-  const SparseMatrix& a = system.matrix;
   const Eigen::VectorXd& b = system.rhs;
-  const Eigen::SparseMatrix<double> column_major = a;
+  const Eigen::SparseMatrix<double> column_major = system.matrix;
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  solver.cholmod().print = 0;  // a failure is reported once, by the step (SolveStats::failure), not also here
   solver.compute(column_major);
   SolveStats stats;
   if (solver.info() != Eigen::Success) {
+    // No solution: x stays the first guess (the last step's pressure), which is no result.
     stats.converged = false;
+    stats.relative_residual = relative_residual(system, x);
+    stats.failure =
+        "the CHOLMOD factorisation failed: the matrix is not positive definite (a fluid region with "
+        "neither a free surface nor compressibility has no unique pressure; check the scene and solver.compressibility)";
     return stats;
   }
   x = solver.solve(b);
   stats.iterations = 1;
-  const double norm_b = b.norm();
-  stats.relative_residual = norm_b > 0.0 ? (a * x - b).norm() / norm_b : 0.0;
-  stats.converged = solver.info() == Eigen::Success;
+  stats.relative_residual = relative_residual(system, x);
+  if (solver.info() != Eigen::Success) {
+    stats.converged = false;
+    stats.failure = "the CHOLMOD solve with its factorisation failed";
+  }
   return stats;
 }
 

@@ -1,7 +1,6 @@
 #include "linear_solvers/linear_solver_iterative.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
-#include <limits>
 
 #include "linear_solvers/conjugate_gradient_team.hpp"
 #include "linear_solvers/preconditioner_two_level_aggregation.hpp"
@@ -9,11 +8,13 @@
 namespace mps {
 
 namespace {
-// A preconditioner that could not be set up (e.g. a zero pivot): no solve, a failure.
-SolveStats failed_setup() {
+// A preconditioner that could not be set up (e.g. a zero pivot): no solve, x stays the first guess.
+SolveStats failed_setup(const LinearSystem& system, const Eigen::VectorXd& x) {
   SolveStats stats;
-  stats.relative_residual = std::numeric_limits<double>::infinity();
+  stats.relative_residual = relative_residual(system, x);
   stats.converged = false;
+  stats.failure = "its preconditioner could not be set up (a zero or negative pivot: try another "
+                  "solver.linear_solver.preconditioner)";
   return stats;
 }
 
@@ -23,12 +24,13 @@ SolveStats run_iterative(Solver& solver, const LinearSystem& system, Eigen::Vect
   solver.setTolerance(tolerance);
   solver.setMaxIterations(max_iterations);
   solver.compute(system.matrix);
-  if (solver.preconditioner().info() != Eigen::Success) return failed_setup();
+  if (solver.preconditioner().info() != Eigen::Success) return failed_setup(system, x);
   SolveStats stats;
   x = solver.solveWithGuess(system.rhs, x);
   stats.iterations = static_cast<int>(solver.iterations());
   stats.relative_residual = solver.error();
   stats.converged = solver.info() == Eigen::Success;
+  if (!stats.converged) stats.failure = kIterationLimitReached;
   return stats;
 }
 
@@ -64,7 +66,7 @@ SolveStats LinearSolverConjugateGradient::solve_two_level(const LinearSystem& sy
   TwoLevelAggregationPreconditioner preconditioner;
   preconditioner.set_aggregates(aggregate_by_cells(system.position, system.particle_of_row, coarse_cell_));
   preconditioner.compute(system.matrix);
-  if (preconditioner.info() != Eigen::Success) return failed_setup();
+  if (preconditioner.info() != Eigen::Success) return failed_setup(system, x);
   return conjugate_gradient_team(system.matrix, system.rhs, x, preconditioner, tolerance_, max_iterations_);
 }
 

@@ -78,6 +78,8 @@ struct LinearSolverSpec {
   double tolerance = 1e-8;
   int max_iterations = 2000;
   bool warm_start = true;
+  // A solve that misses its tolerance: "stop" the run there (exit 1), or "warn": count it and go on.
+  std::string on_unconverged = "stop";
 };
 
 // Interaction radii in units of l0 (EQUATIONS.md section A).

@@ -156,21 +156,16 @@ PressureStats PoissonPressure::compute(PressureContext& context) {
       stats.iterations = solve.iterations;
       stats.relative_residual = solve.relative_residual;
       stats.converged = solve.converged;
+      stats.failure = solve.failure;
     }
   }
-  // Diverged: the solver returned non-finite values, or stopped (at its iteration limit) with a
-  // residual above the one a result may have; the step adds where it happened (Simulation::fail).
-  const bool finite = std::isfinite(stats.relative_residual) && solution_.allFinite();
-  if (!finite || stats.relative_residual > options_.max_relative_residual) {
+  // Diverged: the solver returned non-finite values (the step adds where it happened,
+  // Simulation::fail). A finite solve that missed its tolerance is the step's to judge
+  // (solver.linear_solver.on_unconverged).
+  if (!std::isfinite(stats.relative_residual) || !solution_.allFinite()) {
     std::ostringstream why;
-    why << "pressure solve diverged: ";
-    if (!finite) {
-      why << "the linear solver returned non-finite values";
-    } else {
-      why << (stats.converged ? "the linear solver ended" : "the linear solver did not converge within its iteration limit")
-          << " with a relative residual of " << stats.relative_residual << ", above " << options_.max_relative_residual;
-    }
-    why << " (" << stats.iterations << " iterations)";
+    why << "pressure solve diverged: the linear solver returned non-finite values (" << stats.iterations
+        << " iterations)";
     throw SimulationFailure(why.str());
   }
   std::fill(p.pressure.begin(), p.pressure.end(), 0.0);

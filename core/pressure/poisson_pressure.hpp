@@ -37,7 +37,6 @@ struct PoissonOptions {
   bool at_predicted_positions = true;  // PND sources: r*; divergence sources: r^n
   bool warm_start = true;              // start the solver from the last pressure
   double compressibility = 0.0;        // alpha [1/Pa]: the (alpha/dt^2) p term of [mps.c]
-  double max_relative_residual = 1e-3;  // a solve ending above this is a failure, not a result
   bool hydrostatic_moment = false;     // solver.poisson_moment = hydrostatic (the header)
 };
 

@@ -26,10 +26,12 @@ struct PressureContext {
   bool walls_continue_fluid = false;
 };
 
+// Of the linear solve, where the formulation has one (SolveStats, linear_solver.hpp).
 struct PressureStats {
   int iterations = 0;
   double relative_residual = 0.0;
   bool converged = true;
+  const char* failure = "";
 };
 
 class PressureFormulation {

@@ -222,6 +222,31 @@ void Simulation::fail(const std::string& cause) const {
   throw SimulationFailure(why.str());
 }
 
+void Simulation::note_unconverged_solve(const PressureStats& solve) {
+  ++stats_.unconverged_solves;
+  if (stats_.unconverged_solves == 1 || solve.relative_residual > stats_.worst_unconverged_residual) {
+    stats_.worst_unconverged_residual = solve.relative_residual;
+    stats_.worst_unconverged_step = stats_.steps + 1;
+  }
+  if (spec_.solver.linear_solver.on_unconverged == "warn") return;
+  std::ostringstream why;
+  why << "pressure solve did not converge at step " << stats_.steps + 1 << " (t = " << time()
+      << " s): relative residual " << solve.relative_residual << " after " << solve.iterations
+      << " iterations: " << solve.failure
+      << "; solver.linear_solver.on_unconverged = \"warn\" goes on regardless";
+  throw SimulationFailure(why.str());
+}
+
+std::string Simulation::unconverged_solves_warning() const {
+  if (stats_.unconverged_solves == 0 || spec_.solver.linear_solver.on_unconverged != "warn") return "";
+  std::ostringstream text;
+  text << stats_.unconverged_solves << " pressure solve" << (stats_.unconverged_solves == 1 ? "" : "s")
+       << " did not converge and the run went on (solver.linear_solver.on_unconverged = \"warn\"); the worst, at "
+       << "step " << stats_.worst_unconverged_step << ", ended with a relative residual of "
+       << stats_.worst_unconverged_residual << ": the results are not those of the solved pressure";
+  return text.str();
+}
+
 // Checked after each phase that writes the field, so that the cause is the field and the phase where
 // the NaN first appears (a NaN velocity would otherwise move its particle off the search grid, and it
 // would be counted as lost, or reach the pressure solve and be reported as its divergence).
@@ -299,6 +324,7 @@ void Simulation::step(double step_dt) {
       fail(diverged.what());
     }
   }
+  if (!pressure_stats.converged) note_unconverged_solve(pressure_stats);
   check_finite("pressure", particles_.pressure, "the pressure computation");
   if (models_.wall_pressure) {
     PhaseTimer::Scope model_scope(timer_, "model:wall_pressure");

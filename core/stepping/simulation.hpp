@@ -32,6 +32,11 @@ struct RunStatistics {
   double time = 0.0;
   double dt = 0.0;
   double max_speed = 0.0;  // of the fluid after the last step
+  // Pressure solves that missed their tolerance (solver.linear_solver.on_unconverged = "warn" lets the
+  // run go on past them), the largest relative residual among them and the step it ended.
+  long unconverged_solves = 0;
+  double worst_unconverged_residual = 0.0;
+  long worst_unconverged_step = 0;
   double mean_solver_iterations() const {
     return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
   }
@@ -67,6 +72,9 @@ class Simulation {
   // The case's dt against the Courant, viscous and acoustic bounds, one line per violation
   // (time_step_limits.hpp), found when the run was built.
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // What a run that went on past solves that missed their tolerance (on_unconverged = "warn") says at
+  // its end; "" when there were none.
+  std::string unconverged_solves_warning() const;
   // The models this case runs, by catalogue category, and the step time spent in each
   // (PhaseTimer keys model_time_key(category)); the kernel's is the number density's.
   std::vector<std::pair<std::string, std::string>> active_models() const;
@@ -81,7 +89,8 @@ class Simulation {
   Vec3 domain_max() const { return domain_max_; }
 
   // Throws SimulationFailure naming the step, the time and the cause: a Courant number above 2, a
-  // diverged pressure solve, or NaN/Inf in a named field (position, velocity, pressure) after the
+  // diverged pressure solve, one that missed its tolerance (unless on_unconverged = "warn"; counted
+  // in statistics() either way), or NaN/Inf in a named field (position, velocity, pressure) after the
   // phase where it first appears; the particles are then those of the failed step. With time.adaptive
   // the step is next_dt() long, or dt when given (advance_to shortens it to meet an output time).
   void step(double dt = 0.0);
@@ -108,6 +117,8 @@ class Simulation {
   template <typename Value>
   void check_finite(const char* field, const std::vector<Value>& values, const char* phase) const;
   [[noreturn]] void fail(const std::string& cause) const;
+  // Counts a solve that missed its tolerance and stops the run unless on_unconverged = "warn".
+  void note_unconverged_solve(const PressureStats& solve);
 
   CaseSpec spec_;
   Particles particles_;

@@ -22,6 +22,15 @@ set_tests_properties(integration.hydrostatic_2d_bottom_pressure integration.hydr
                      integration.hydrostatic_2d_side_wall_probes
   PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
 
+# Issue 25: a solve that misses its tolerance stops the run, or with on_unconverged "warn" is counted and
+# said. A few seconds each.
+foreach(report unconverged_stop unconverged_warn)
+  add_test(NAME integration.run_reports_${report}
+    COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_reports_check.py $<TARGET_FILE:mps>
+            ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/run_reports_${report} ${report})
+  set_tests_properties(integration.run_reports_${report} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+endforeach()
+
 # Issue 3: each pressure formulation in the still tank, and each preset on the coarse dam break.
 add_test(NAME integration.hydrostatic_2d_pressure_divergence
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>

@@ -1,5 +1,6 @@
-"""Bad input: exit code 2, exactly one line on stderr that names the problem,
-and nothing written (an earlier result in the output folder stays as it was).
+"""Bad input: exit code 2, exactly one line on stderr that names the problem (and,
+where given, the values it is about), and nothing written (an earlier result in the
+output folder stays as it was).
 
 usage: python3 bad_input_check.py MPS CASE WORKDIR
 """
@@ -25,12 +26,20 @@ def write_case(name, change):
     return path
 
 
+def run_case(path, *extra):
+    return lambda out: ["run", path, "--out", out, *extra]
+
+
+# what: (the command's arguments given the output folder, the words the one line must hold)
 cases = {
-    "unknown solver name": (write_case("unknown_name.json", lambda d: d["solver"].update(linear_solver={"name": "gauss"})), [], "solver.linear_solver.name"),
-    "negative l0": (write_case("negative_l0.json", lambda d: d.update(l0=-0.02)), [], "l0"),
-    "missing file": (os.path.join(work, "no_such_case.json"), [], "no_such_case.json"),
-    "unknown key": (case, ["--set", "time.ennd=1"], "time.ennd"),
-    "unknown preset": (case, ["--preset", "paper-nothing"], "preset"),
+    "unknown solver name": (run_case(write_case("unknown_name.json", lambda d: d["solver"].update(linear_solver={"name": "gauss"}))), ["solver.linear_solver.name"]),
+    "negative l0": (run_case(write_case("negative_l0.json", lambda d: d.update(l0=-0.02))), ["l0"]),
+    "missing file": (run_case(os.path.join(work, "no_such_case.json")), ["no_such_case.json"]),
+    "unknown key": (run_case(case, "--set", "time.ennd=1"), ["time.ennd"]),
+    "unknown preset": (run_case(case, "--preset", "paper-nothing"), ["preset"]),
+    # Issue 25: the policy for a solve that misses its tolerance has two values.
+    "unknown on_unconverged": (run_case(case, "--set", 'solver.linear_solver.on_unconverged="ignore"'),
+                               ["solver.linear_solver.on_unconverged", "'ignore'", "stop, warn"]),
 }
 
 failures = 0
@@ -39,16 +48,20 @@ os.makedirs(earlier)
 marker = os.path.join(earlier, "summary.json")
 with open(marker, "w") as f:
     f.write('{"status": "completed"}\n')
-for what, (path, extra, field) in cases.items():
-    done = subprocess.run([mps, "run", path, "--out", earlier, *extra], capture_output=True, text=True)
+for what, (arguments, words) in cases.items():
+    try:
+        done = subprocess.run([mps, *arguments(earlier)], capture_output=True, text=True, timeout=60)
+    except subprocess.TimeoutExpired:
+        print(f"FAIL {what}: still running after 60 s")
+        failures += 1
+        continue
     lines = done.stderr.strip().splitlines()
     problems = []
     if done.returncode != 2:
         problems.append(f"exit code {done.returncode}, not 2")
     if len(lines) != 1:
         problems.append(f"{len(lines)} lines on stderr, not 1")
-    if field not in done.stderr:
-        problems.append(f"the message does not name '{field}'")
+    problems += [f"the message does not name '{w}'" for w in words if w not in done.stderr]
     if sorted(os.listdir(earlier)) != ["summary.json"] or open(marker).read() != '{"status": "completed"}\n':
         problems.append("the earlier result was touched")
     status = "FAIL" if problems else "ok  "

@@ -184,6 +184,10 @@ int vtkMPSSimulation::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
     steps->InsertNextValue(simulation.steps());
     output->GetFieldData()->AddArray(steps);
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), target);
+    // A stop is a SimulationFailure (below); on_unconverged = "warn" goes on and says so.
+    if (const std::string solves = simulation.unconverged_solves_warning(); !solves.empty()) {
+      vtkWarningMacro(<< solves << " (up to t = " << simulation.time() << " s)");
+    }
   } catch (const std::exception& e) {
     // mps::InputError (bad case) or mps::SimulationFailure (the run blew up): report, output nothing.
     vtkErrorMacro(<< e.what());

@@ -14,8 +14,10 @@
  * it and steps on from there, which repeats the frame bit for bit; checkpoints are
  * kept at every output time reached (up to 512 MiB of particles). A changed
  * property builds a new simulation. Progress goes to UpdateProgress.
- * Bad input (mps::InputError) and a failed run (mps::SimulationFailure) are
- * reported with vtkErrorMacro and give an empty output.
+ * Bad input (mps::InputError) and a failed run (mps::SimulationFailure, a pressure
+ * solve that missed its tolerance included) are reported with vtkErrorMacro and give
+ * an empty output; with solver.linear_solver.on_unconverged = "warn" such solves are
+ * reported with vtkWarningMacro and the frame is given.
  *
  * Every property is turned into the `mps run --set` override it stands for
  * (mpsSimulationSettings); a value of 0 or "(case)" keeps the case's own.

@@ -214,5 +214,9 @@ int mps_run(const std::vector<std::string>& args) {
   } else if (!arguments.quiet) {
     std::cerr << "mps: completed " << sim.steps() << " steps; results in " << arguments.out << "\n";
   }
+  // Said even with --quiet: the results rest on pressures that missed their tolerance.
+  if (const std::string solves = sim.unconverged_solves_warning(); !solves.empty()) {
+    std::cerr << "mps: warning: " << solves << "\n";
+  }
   return code;
 }

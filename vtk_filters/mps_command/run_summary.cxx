@@ -46,6 +46,13 @@ nlohmann::json run_summary(const mps::Simulation& simulation, const std::string&
   }
   s["models"] = models;
   s["warnings"] = simulation.warnings();
+  // Solves that missed their tolerance: a stopped run has one; a run that went on ("warn") says so.
+  s["unconverged_solves"] = stats.unconverged_solves;
+  s["worst_unconverged_solve"] =
+      stats.unconverged_solves == 0
+          ? nlohmann::json(nullptr)
+          : nlohmann::json{{"relative_residual", stats.worst_unconverged_residual}, {"step", stats.worst_unconverged_step}};
+  if (const std::string solves = simulation.unconverged_solves_warning(); !solves.empty()) s["warnings"].push_back(solves);
   // All particles (fluid, wall, dummy) take part in every step; the fluid-only rate is given too.
   const double particle_steps = static_cast<double>(p.size()) * static_cast<double>(stats.steps);
   s["particle_steps_per_second"] = step_time > 0.0 ? particle_steps / step_time : 0.0;

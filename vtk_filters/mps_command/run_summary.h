@@ -1,5 +1,6 @@
 // summary.json of a run (DESIGN.md contract): status, particles by type, steps,
-// times by phase, particle-steps per second, Courant number, solver iterations.
+// times by phase, particle-steps per second, Courant number, solver iterations, the solves that
+// missed their tolerance (unconverged_solves, worst_unconverged_solve) and the warnings.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

@@ -14,6 +14,7 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -305,7 +306,7 @@ TEST(TwoLevelAggregation, pressures_of_a_step_match_the_jacobi_solve) {
 }
 
 // Gauss-Seidel divides by a_ii: a matrix that is not positive definite on its diagonal is reported
-// as a failed solve (PoissonPressure then stops the run), not swept.
+// as a failed solve (the step then stops the run), not swept; x stays the first guess.
 TEST(TwoLevelAggregation, a_row_without_a_positive_diagonal_is_a_failed_solve) {
   PoissonLattice system(12);
   system.matrix.coeffRef(3, 3) = 0.0;
@@ -314,7 +315,8 @@ TEST(TwoLevelAggregation, a_row_without_a_positive_diagonal_is_a_failed_solve) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.rhs.size());
   const mps::SolveStats stats = solver.solve(mps::LinearSystem{system.matrix, system.rhs, system.position, system.particle_of_row}, x);
   EXPECT_FALSE(stats.converged);
-  EXPECT_FALSE(std::isfinite(stats.relative_residual));
+  EXPECT_NE(std::string(stats.failure).find("preconditioner could not be set up"), std::string::npos) << stats.failure;
+  EXPECT_DOUBLE_EQ(stats.relative_residual, 1.0);  // of x = 0
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // A run that blows up stops with the step and the cause (issue 7): a Courant number above 2, a
-// diverged pressure solve (not converged within its iteration limit, or non-finite), NaN in a named
-// field. Each cause is triggered on a small 2D tank (l0 = 0.05 m, the case's default pnd solver).
+// diverged pressure solve (non-finite; one that misses its tolerance: unconverged_solves_test.cpp),
+// NaN in a named field. Each cause is triggered on a small 2D tank (l0 = 0.05 m, the case's default pnd solver).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,17 +66,6 @@ TEST(BlowUpCauses, CourantNumberAboveTwoStopsAtTheStepThatPassesIt) {
   const std::string why = failure_of(sim, 40);
   EXPECT_TRUE(has(why, "Courant number") && has(why, "exceeded 2") && has(why, "at step 26 ")) << why;
   EXPECT_EQ(sim.steps(), 26);
-}
-
-// One conjugate-gradient iteration from p = 0 leaves a residual far above the 1e-3 a result may have.
-TEST(BlowUpCauses, PressureSolveThatHitsItsIterationLimitIsDiverged) {
-  auto c = pool_case();
-  c["solver"] = {{"linear_solver", {{"name", "cg"}, {"max_iterations", 1}}}};
-  mps::Simulation sim(mps::parse_case(c, "case.json"));
-  const std::string why = failure_of(sim, 1);
-  EXPECT_TRUE(has(why, "pressure solve diverged: the linear solver did not converge within its iteration limit") &&
-              has(why, "(1 iterations) at step 1 "))
-      << why;
 }
 
 // A NaN in the warm start (the last step's pressure) spreads through the solve.
