@@ -112,11 +112,19 @@ long Simulation::steps_to_reach(double t) const {
 }
 
 std::vector<double> Simulation::output_times() const {
-  std::vector<double> times;
+  std::vector<double> nominal;
   const double interval = spec_.time.output_interval;
   const long count = static_cast<long>(std::floor(spec_.time.end / interval + 1e-9));
-  for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * interval);
-  if (spec_.time.end - times.back() > 1e-9 * interval) times.push_back(spec_.time.end);
+  for (long k = 0; k <= count; ++k) nominal.push_back(static_cast<double>(k) * interval);
+  if (spec_.time.end - nominal.back() > 1e-9 * interval) nominal.push_back(spec_.time.end);
+  if (spec_.time.adaptive) return nominal;  // advance_to lands on each
+  // With a fixed dt the state reaches t at steps_to_reach(t) steps, at time() = steps x dt: that is the
+  // frame's time (an interval below dt would give one state twice: it is written once).
+  std::vector<double> times;
+  for (const double t : nominal) {
+    const double reached = static_cast<double>(steps_to_reach(t)) * spec_.time.dt;
+    if (times.empty() || reached > times.back()) times.push_back(reached);
+  }
   return times;
 }
 

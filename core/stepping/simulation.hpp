@@ -99,7 +99,9 @@ class Simulation {
   double next_dt() const;
   // Steps until time() reaches t; after_step runs after every step. steps_to_reach is for a fixed dt.
   void advance_to(double t, const std::function<void()>& after_step = {});
-  // 0, output_interval, 2 output_interval, ... up to and including the end time.
+  // The times of the frames, each the time() of the state there: with time.adaptive 0,
+  // output_interval, 2 output_interval, ... up to and including the end time; with a fixed dt each
+  // of those rounded up to a whole step (steps_to_reach(t) dt), as advance_to(t) stops there.
   std::vector<double> output_times() const;
   long steps_to_reach(double t) const;
 

@@ -6,6 +6,9 @@ a probe "bottom" on the floor). One check a call:
   it (unconverged_solves 1, worst at step 1) and frame 0, the last good one, is kept.
 - unconverged_warn: with solver.linear_solver.on_unconverged "warn" the run goes on (exit 0) and says
   at the end, on stderr and in summary.json's warnings, how many solves missed their tolerance.
+- frame_times: with dt 0.003 s and an output interval of 0.01 s (not a multiple of dt) every frame's
+  time in particles.pvd is the state's simulated time, a whole number of steps, and the same number
+  that probes.csv gives for that state.
 
 usage: python3 run_reports_check.py MPS CASE WORKDIR CHECK
 """
@@ -83,5 +86,21 @@ def unconverged_warn():
     check(summary is not None and summary["status"] == "completed", "the run completed")
 
 
-{"unconverged_stop": unconverged_stop, "unconverged_warn": unconverged_warn}[which]()
+def frame_times_check():
+    dt = 0.003
+    done, summary, out = run(f"time.dt={dt}", "time.output_interval=0.01", "time.end=0.05")
+    check(done.returncode == 0, f"exit code {done.returncode}: {done.stderr.strip()}")
+    frames = frame_times(out)
+    with open(os.path.join(out, "probes.csv")) as f:
+        probe_times = [line.split(",")[0] for line in f.read().splitlines()[1:]]
+    print("frame times:", frames)
+    # ceil(t / dt) steps for t = 0, 0.01, ..., 0.05: 0, 4, 7, 10, 14, 17.
+    check([round(float(t) / dt) for t in frames] == [0, 4, 7, 10, 14, 17], "one frame at each output time's step")
+    check(all(float(t) == round(float(t) / dt) * dt for t in frames), "each frame's time is its step count times dt")
+    check(all(t in probe_times for t in frames), "each frame's time is a time of probes.csv, as written")
+    check(any(abs(float(t) / 0.01 - round(float(t) / 0.01)) > 1e-6 for t in frames),
+          "the times are not the nominal output times (the check can see the difference)")
+
+
+{"unconverged_stop": unconverged_stop, "unconverged_warn": unconverged_warn, "frame_times": frame_times_check}[which]()
 sys.exit(1 if failures else 0)

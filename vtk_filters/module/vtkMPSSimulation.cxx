@@ -183,7 +183,7 @@ int vtkMPSSimulation::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
     steps->SetName("steps");
     steps->InsertNextValue(simulation.steps());
     output->GetFieldData()->AddArray(steps);
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), target);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), simulation.time());  // == target (output_times)
     // A stop is a SimulationFailure (below); on_unconverged = "warn" goes on and says so.
     if (const std::string solves = simulation.unconverged_solves_warning(); !solves.empty()) {
       vtkWarningMacro(<< solves << " (up to t = " << simulation.time() << " s)");

@@ -3,7 +3,8 @@
  * @brief A time-aware source that runs an MPS case and outputs its particles.
  *
  * RequestInformation opens the case (mpsLoadCase, the code path of `mps run`) and
- * reports its output times as TIME_STEPS / TIME_RANGE. RequestData snaps the
+ * reports its output times (Simulation::output_times: the simulated time of each
+ * frame, the pvd's of `mps run`) as TIME_STEPS / TIME_RANGE. RequestData snaps the
  * requested UPDATE_TIME_STEP to the last output time not after it, advances the
  * solver there through every output time on the way (as `mps run` does: adaptive
  * steps land on each one) and outputs one vertex per particle

@@ -185,7 +185,7 @@ int mps_run(const std::vector<std::string>& args) {
         });
         const auto t0 = std::chrono::steady_clock::now();
         if (sim.steps() == 0) probes.sample_if_due();
-        output->WriteFrame(sim.particles(), t);
+        output->WriteFrame(sim.particles(), sim.time());  // t is where the state is (output_times)
         output_s += seconds_since(t0);
       }
     } catch (const mps::SimulationFailure& e) {
