@@ -12,7 +12,10 @@ namespace mps::geometry {
 namespace {
 
 std::string overlap_warning(const std::string& what, std::size_t points) {
-  return what + ": overlaps a solid; " + std::to_string(points) + " of its lattice points were left to the solid";
+  // Warned, not refused: the walls keep their points as a solid's keep theirs, and the fluid inside
+  // the tank is as asked; fluid beyond the walls is refused (check_fluid_inside_tanks).
+  return what + ": overlaps a solid or a tank's walls; " + std::to_string(points) +
+         " of its lattice points were left to the wall (the fluid inside is as asked)";
 }
 
 bool in_box(const Vec3& x, const Vec3& lo, const Vec3& hi, int dimension) {

@@ -285,6 +285,24 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   solver.finish();
 }
 
+// A probe's name is its column of probes.csv, beside "time" and the NAME_sensor column of a probe
+// with a sensor radius: a name that repeats one of those would make two columns of one name.
+std::string read_probe_name(JsonFields& probe, const std::vector<ProbeSpec>& earlier) {
+  const std::string name = probe.text("name", "");
+  if (name.empty() || name.find_first_of(",\"\n") != std::string::npos) {
+    probe.fail("name", "missing or not a plain name (no commas or quotes)");
+  }
+  const std::string suffix = "_sensor";
+  const bool sensor_like = name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  if (name == "time" || sensor_like) {
+    probe.fail("name", "'" + name + "' is taken by a column of probes.csv (time, NAME_sensor): choose another");
+  }
+  for (const auto& other : earlier) {
+    if (other.name == name) probe.fail("name", "'" + name + "' is the name of an earlier probe (names must be unique)");
+  }
+  return name;
+}
+
 // Step and frame counts must fit the counters (and a frame list in memory): a dt of 1e-300 is
 // a mistake in the case, not hours of computing.
 void check_time_counts(const JsonFields& time, const TimeSpec& t) {
@@ -379,10 +397,7 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
 
   for (auto& p : root.objects("probes")) {
     ProbeSpec probe;
-    probe.name = p.text("name", "");
-    if (probe.name.empty() || probe.name.find_first_of(",\"\n") != std::string::npos) {
-      p.fail("name", "missing or not a plain name (no commas or quotes)");
-    }
+    probe.name = read_probe_name(p, spec.probes);
     probe.position = p.required_vector("position", spec.dimension);
     probe.sensor_radius = p.number("sensor_radius", 0.0, 0.0, kHuge);
     probe.normal = p.vector("normal", spec.dimension, Vec3::Zero());

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>  // cross()
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "model/errors.hpp"
 
@@ -46,11 +47,19 @@ std::vector<Vec3> face_points(const ProbeSpec& spec, int dimension) {
 
 }  // namespace
 
-ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles) {
+ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles, double reach) {
   for (const auto& spec : specs) {
     Probe probe{spec.name, nearest_wall_particle(particles, spec.position), {}};
     if (probe.nearest == particles.size()) {
       throw InputError("probes." + spec.name + ": the case has no wall particle for the probe to read");
+    }
+    const double distance = (particles.position[probe.nearest] - spec.position).norm();
+    if (distance > spec.sensor_radius + reach) {
+      std::ostringstream why;
+      why << "probes." << spec.name << ": the nearest wall particle is " << distance
+          << " m from the probe's position, farther than its sensor radius plus one l0 (" << spec.sensor_radius + reach
+          << " m): place the probe on a wall";
+      throw InputError(why.str());
     }
     if (spec.sensor_radius > 0.0) {
       for (const Vec3& x : face_points(spec, particles.dimension)) {

@@ -14,7 +14,9 @@ namespace mps {
 
 class ProbeSet {
  public:
-  ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles);
+  // InputError for a probe farther than its sensor radius plus `reach` (a run's: one l0) from every
+  // wall particle: it would read a wall it does not lie on.
+  ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles, double reach);
   // Column names of probes.csv: each probe's name, and name_sensor for those with a radius.
   std::vector<std::string> columns() const;
   std::vector<double> read(const Particles& particles) const;

@@ -52,7 +52,10 @@ void LatticeScene::add_tank(const TankSpec& tank) {
       depth = std::max({depth, tank.min[a] - x[a], x[a] - tank.max[a]});
     }
     ParticleType type;
-    if (depth > 0.0 && layer_type(depth, spec_.l0, tank.wall_layers, tank.dummy_layers, type)) put(k, type);
+    if (depth > 0.0 && layer_type(depth, spec_.l0, tank.wall_layers, tank.dummy_layers, type)) {
+      put(k, type);
+      forbid_fluid(k);  // a fluid box that reaches into the walls is told so (add_fluid's count)
+    }
   });
 }
 

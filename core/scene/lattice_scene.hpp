@@ -45,7 +45,7 @@ class LatticeScene {
   const Lattice& lattice() const { return lattice_; }
   void add_tank(const TankSpec& tank);
   void add_solid(const SolidBoxSpec& box);
-  // Returns how many lattice points of the box were left out as solid.
+  // Returns how many lattice points of the box were left out as solid (a solid's or a tank's walls).
   std::size_t add_fluid(const FluidBoxSpec& box);
 
   // For shapes built elsewhere (geometry/): a wall or dummy point, a point no

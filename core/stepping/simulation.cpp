@@ -42,7 +42,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
     : spec_(spec),
       particles_(std::move(particles)),
       models_(make_models(spec.solver, spec.l0, spec.dimension)),
-      probes_(spec.probes, particles_) {
+      probes_(spec.probes, particles_, spec.l0) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
   use_default_loop_schedule();
   const int d = spec_.dimension;
@@ -57,6 +57,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   if (particles_.count(ParticleType::fluid) == 0) {
     throw InputError(spec_.name + ": geometry.fluid_boxes: no fluid particle lies inside the fluid boxes");
   }
+  check_fluid_inside_tanks(spec_, particles_, spec_.name);
   if (spec_.has_domain) {
     domain_min_ = spec_.domain_min;
     domain_max_ = spec_.domain_max;

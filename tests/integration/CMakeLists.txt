@@ -23,8 +23,8 @@ set_tests_properties(integration.hydrostatic_2d_bottom_pressure integration.hydr
   PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
 
 # Issue 25: a solve that misses its tolerance stops the run, or with on_unconverged "warn" is counted and
-# said; frame times are the simulated ones. A few seconds each.
-foreach(report unconverged_stop unconverged_warn frame_times)
+# said; frame times are the simulated ones; fluid reaching into a wall is warned about. A few seconds each.
+foreach(report unconverged_stop unconverged_warn frame_times fluid_over_a_wall)
   add_test(NAME integration.run_reports_${report}
     COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_reports_check.py $<TARGET_FILE:mps>
             ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/run_reports_${report} ${report})

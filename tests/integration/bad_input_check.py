@@ -1,6 +1,7 @@
 """Bad input: exit code 2, exactly one line on stderr that names the problem (and,
 where given, the values it is about), and nothing written (an earlier result in the
-output folder stays as it was).
+output folder stays as it was). The case is a 2D tank (cases/hydrostatic: 1 m x 0.8 m,
+l0 0.02 m, a probe "bottom" on the floor).
 
 usage: python3 bad_input_check.py MPS CASE WORKDIR
 """
@@ -26,6 +27,11 @@ def write_case(name, change):
     return path
 
 
+def probes(*entries):
+    return lambda d: d.update(probes=[dict(e) for e in entries])
+
+
+BOTTOM = {"name": "bottom", "position": [0.5, 0.0]}
 def run_case(path, *extra):
     return lambda out: ["run", path, "--out", out, *extra]
 
@@ -40,6 +46,18 @@ cases = {
     # Issue 25: the policy for a solve that misses its tolerance has two values.
     "unknown on_unconverged": (run_case(case, "--set", 'solver.linear_solver.on_unconverged="ignore"'),
                                ["solver.linear_solver.on_unconverged", "'ignore'", "stop, warn"]),
+    # A probe reads the nearest wall particle: 0.3 m above the floor that is 0.31 m away.
+    "probe away from the walls": (run_case(write_case("probe_in_the_fluid.json", probes({"name": "mid", "position": [0.5, 0.3]}))),
+                                  ["probes.mid", "0.31", "sensor radius plus one l0"]),
+    "probe name twice": (run_case(write_case("probe_twice.json", probes(BOTTOM, {"name": "bottom", "position": [0.2, 0.0]}))),
+                         ["probes.1.name", "'bottom'", "unique"]),
+    "probe named time": (run_case(write_case("probe_time.json", probes({"name": "time", "position": [0.5, 0.0]}))),
+                         ["probes.0.name", "'time'"]),
+    "probe named like a sensor column": (run_case(write_case("probe_sensor.json", probes(BOTTOM, {"name": "bottom_sensor", "position": [0.2, 0.0]}))),
+                                         ["probes.1.name", "'bottom_sensor'"]),
+    # Fluid beside the tank falls out of the scene: refused, with the box and where.
+    "fluid outside every tank": (run_case(write_case("fluid_outside.json", lambda d: d["geometry"]["fluid_boxes"].append({"min": [1.5, 0.0], "max": [1.7, 0.2]}))),
+                                 ["geometry.fluid_boxes.1", "outside every tank"]),
 }
 
 failures = 0

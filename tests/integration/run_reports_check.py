@@ -9,6 +9,8 @@ a probe "bottom" on the floor). One check a call:
 - frame_times: with dt 0.003 s and an output interval of 0.01 s (not a multiple of dt) every frame's
   time in particles.pvd is the state's simulated time, a whole number of steps, and the same number
   that probes.csv gives for that state.
+- fluid_over_a_wall: a fluid box reaching into the tank's wall is warned about (the wall keeps its
+  lattice points, the fluid inside is as asked) and the run goes on.
 
 usage: python3 run_reports_check.py MPS CASE WORKDIR CHECK
 """
@@ -102,5 +104,23 @@ def frame_times_check():
           "the times are not the nominal output times (the check can see the difference)")
 
 
-{"unconverged_stop": unconverged_stop, "unconverged_warn": unconverged_warn, "frame_times": frame_times_check}[which]()
+def fluid_over_a_wall():
+    with open(case) as f:
+        document = json.load(f)
+    document["geometry"]["fluid_boxes"][0]["max"][0] = 1.03  # 1.5 l0 into the right wall's 2 + 2 layers
+    overlap = os.path.join(work, "fluid_over_the_wall.json")
+    with open(overlap, "w") as f:
+        json.dump(document, f)
+    out = os.path.join(work, "out")
+    done = subprocess.run([mps, "run", overlap, "--out", out, "--quiet", "--set", "time.end=0.002"],
+                          capture_output=True, text=True, timeout=300)
+    print(done.stderr.strip())
+    check(done.returncode == 0, f"exit code {done.returncode} (expected 0: warned, not refused)")
+    check(re.search(r"mps: warning: geometry\.fluid_boxes\.0: overlaps a solid or a tank's walls; 30 of its lattice "
+                    r"points were left to the wall", done.stderr) is not None,
+          "stderr names the box and the 30 points (1 column of 30) the wall kept")
+
+
+{"unconverged_stop": unconverged_stop, "unconverged_warn": unconverged_warn, "frame_times": frame_times_check,
+ "fluid_over_a_wall": fluid_over_a_wall}[which]()
 sys.exit(1 if failures else 0)

@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -102,7 +103,8 @@ int vtkMPSWallPressureProbe::RequestData(vtkInformation*, vtkInformationVector**
     for (const auto& definition : this->Probes) specs.push_back(parse_probe(definition, this->SensorRadius));
     const mps::Particles particles = mpsPolyDataParticles(input);
     // Built for every frame: cheap next to a solver step, and right for any input.
-    const mps::ProbeSet probes(specs, particles);
+    // Any distance: the input's l0 is not known here (a case's probes are checked when its run is built).
+    const mps::ProbeSet probes(specs, particles, std::numeric_limits<double>::infinity());
     fill_output(specs, probes.read(particles), output);
   } catch (const std::exception& e) {
     vtkErrorMacro(<< e.what());
