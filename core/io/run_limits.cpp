@@ -68,6 +68,11 @@ double default_memory_limit_mb() {
 }
 
 RunEstimate estimate_run(const CaseSpec& spec, const std::string& source, const std::vector<Bounds>& shapes) {
+  if (!(spec.l0 > 0.0)) {  // the estimate counts lattice points of spacing l0
+    std::ostringstream what;
+    what << source << ": l0 " << spec.l0 << ": the particle spacing must be positive";
+    throw InputError(what.str());
+  }
   const int d = spec.dimension;
   Accumulator all{spec};
   for (std::size_t i = 0; i < spec.tanks.size(); ++i) {

@@ -32,6 +32,15 @@ def probes(*entries):
 
 
 BOTTOM = {"name": "bottom", "position": [0.5, 0.0]}
+# A closed cube, 0.1 m a side, for `mps particles`.
+cube = os.path.join(work, "cube.obj")
+with open(cube, "w") as f:
+    f.write("".join(f"v {x} {y} {z}\n" for x in (0, 0.1) for y in (0, 0.1) for z in (0, 0.1)))
+    for a, b, c in ((1, 3, 4), (1, 4, 2), (5, 6, 8), (5, 8, 7), (1, 2, 6), (1, 6, 5),
+                    (3, 7, 8), (3, 8, 4), (1, 5, 7), (1, 7, 3), (2, 4, 8), (2, 8, 6)):
+        f.write(f"f {a} {b} {c}\n")
+
+
 def run_case(path, *extra):
     return lambda out: ["run", path, "--out", out, *extra]
 
@@ -58,6 +67,9 @@ cases = {
     # Fluid beside the tank falls out of the scene: refused, with the box and where.
     "fluid outside every tank": (run_case(write_case("fluid_outside.json", lambda d: d["geometry"]["fluid_boxes"].append({"min": [1.5, 0.0], "max": [1.7, 0.2]}))),
                                  ["geometry.fluid_boxes.1", "outside every tank"]),
+    # mps particles applies the run limits: 0.1 m at l0 = 1e-5 m is some 1e12 lattice points.
+    "mps particles past the particle limit": (lambda out: ["particles", cube, "--l0", "1e-5", "--layers", "2,2", "--out", os.path.join(out, "layers.vtp")],
+                                              ["cube.obj", "limits.max_particles"]),
 }
 
 failures = 0

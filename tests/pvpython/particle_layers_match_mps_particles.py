@@ -2,8 +2,8 @@
 (radius R = 0.1 m, L0 = 0.01 m, 2 wall and 2 dummy layers) gives wall particles
 at depth [0, 2 L0] below the sphere and dummies at [2 L0, 4 L0], and the very
 particles that `mps particles` writes for the same sphere saved as STL; an open
-surface (a Plane, a half sphere) and L0 = 0 give an error and an empty output,
-and Repair=1 mends the half sphere.
+surface (a Plane, a half sphere), L0 = 0 and an L0 past the run limits give an
+error and an empty output, and Repair=1 mends the half sphere.
 
     pvpython --dr particle_layers_match_mps_particles.py PLUGIN MPS OUTDIR
 """
@@ -114,6 +114,8 @@ half_sphere = pv.Sphere(Radius=R, ThetaResolution=32, PhiResolution=32, EndPhi=9
 refused(pv.Plane(), "not closed")
 refused(half_sphere, "not closed")
 refused(sphere, "the particle spacing must be positive", L0=0.0)
+# The run limits of `mps run`: 0.1 m at L0 = 1e-5 m is some 1e12 lattice points (refused before any is made).
+refused(sphere, "limits.max_particles", L0=1e-5)
 # Repair=1 closes the half sphere's hole (CGAL, with a warning) and gives its particles.
 mended = pv.MPSParticleLayers(Input=half_sphere, L0=L0, Repair=1)
 mended.UpdatePipeline()

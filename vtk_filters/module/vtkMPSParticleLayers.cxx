@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "build_scene.hpp"
+#include "io/run_limits.hpp"
 #include "mpsParticlePolyData.h"
 
 namespace {
@@ -46,6 +47,19 @@ mps::geometry::TriangleSoup triangle_soup(vtkPolyData* input) {
   return soup;
 }
 
+// The surface's box, for the run limits' estimate (as shape_bounds gives a case's meshes).
+mps::Bounds bounds_of(const mps::geometry::TriangleSoup& soup, const std::string& where) {
+  mps::Bounds b;
+  b.where = where;
+  if (soup.points.empty()) return b;
+  b.min = b.max = soup.points.front();
+  for (const auto& x : soup.points) {
+    b.min = b.min.cwiseMin(x);
+    b.max = b.max.cwiseMax(x);
+  }
+  return b;
+}
+
 }  // namespace
 
 vtkStandardNewMacro(vtkMPSParticleLayers);
@@ -75,6 +89,8 @@ int vtkMPSParticleLayers::RequestData(vtkInformation*, vtkInformationVector** in
     solid.repair = this->Repair != 0;
     solid.wall_layers = this->WallLayers;
     solid.dummy_layers = this->DummyLayers;
+    // The limits of `mps run` (the default ones: a tiny L0 would otherwise fill the memory).
+    mps::check_run_limits(spec, solid.name, {bounds_of(solid.soup, solid.name)});
     const mps::geometry::Scene scene = mps::geometry::build_scene(spec, solids);
     for (const auto& w : scene.warnings) vtkWarningMacro(<< w);
     output->ShallowCopy(mpsParticlePolyData(scene.particles, scene.normal));

@@ -10,8 +10,10 @@
 
 #include "build_scene.hpp"
 #include "commands.h"
+#include "io/run_limits.hpp"
 #include "model/errors.hpp"
 #include "mpsParticlePolyData.h"
+#include "shape_bounds.hpp"
 
 namespace {
 
@@ -98,6 +100,9 @@ int mps_particles(const std::vector<std::string>& args) {
   mps::geometry::Scene scene;
   try {
     arguments = parse_arguments(args);
+    // The limits of `mps run` (the default ones: a tiny --l0 would otherwise fill the memory).
+    const std::string& file = arguments.spec.mesh_solids.front().shape.file;
+    mps::check_run_limits(arguments.spec, file, mps::geometry::shape_bounds(arguments.spec));
     scene = mps::geometry::build_scene(arguments.spec);
   } catch (const mps::InputError& e) {
     std::cerr << "mps: " << e.what() << "\n";
