@@ -57,7 +57,7 @@ ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particl
     if (distance > spec.sensor_radius + reach) {
       std::ostringstream why;
       why << "probes." << spec.name << ": the nearest wall particle is " << distance
-          << " m from the probe's position, farther than its sensor radius plus one l0 (" << spec.sensor_radius + reach
+          << " m from the probe's position, farther than its sensor radius plus a lattice cell's diagonal (" << spec.sensor_radius + reach
           << " m): place the probe on a wall";
       throw InputError(why.str());
     }

@@ -14,8 +14,11 @@ namespace mps {
 
 class ProbeSet {
  public:
-  // InputError for a probe farther than its sensor radius plus `reach` (a run's: one l0) from every
-  // wall particle: it would read a wall it does not lie on.
+  // InputError for a probe farther than its sensor radius plus `reach` from every wall particle: it
+  // would read a wall it does not lie on. A run's reach is a lattice cell's diagonal, sqrt(d) l0: a
+  // wall's first layer lies up to one l0 behind its surface (a tank side on a lattice point leaves
+  // that point empty) and up to l0/2 to the side of a point on it, so a probe on the wall can be
+  // sqrt(1 + (d - 1)/4) l0 from the nearest wall particle (1.12 l0 on case_small's side at l0 0.04).
   ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles, double reach);
   // Column names of probes.csv: each probe's name, and name_sensor for those with a radius.
   std::vector<std::string> columns() const;

@@ -42,7 +42,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
     : spec_(spec),
       particles_(std::move(particles)),
       models_(make_models(spec.solver, spec.l0, spec.dimension)),
-      probes_(spec.probes, particles_, spec.l0) {
+      probes_(spec.probes, particles_, std::sqrt(spec.dimension) * spec.l0) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
   use_default_loop_schedule();
   const int d = spec_.dimension;

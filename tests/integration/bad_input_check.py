@@ -57,7 +57,7 @@ cases = {
                                ["solver.linear_solver.on_unconverged", "'ignore'", "stop, warn"]),
     # A probe reads the nearest wall particle: 0.3 m above the floor that is 0.31 m away.
     "probe away from the walls": (run_case(write_case("probe_in_the_fluid.json", probes({"name": "mid", "position": [0.5, 0.3]}))),
-                                  ["probes.mid", "0.31", "sensor radius plus one l0"]),
+                                  ["probes.mid", "0.31", "sensor radius plus a lattice cell's diagonal (0.0282843 m)"]),
     "probe name twice": (run_case(write_case("probe_twice.json", probes(BOTTOM, {"name": "bottom", "position": [0.2, 0.0]}))),
                          ["probes.1.name", "'bottom'", "unique"]),
     "probe named time": (run_case(write_case("probe_time.json", probes({"name": "time", "position": [0.5, 0.0]}))),
