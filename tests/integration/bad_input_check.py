@@ -42,7 +42,8 @@ with open(cube, "w") as f:
 
 
 def run_case(path, *extra):
-    return lambda out: ["run", path, "--out", out, *extra]
+    # A short run: a check that no longer refuses shows as exit 0 at once, not as a time-out.
+    return lambda out: ["run", path, "--out", out, "--set", "time.end=0.002", *extra]
 
 
 # what: (the command's arguments given the output folder, the words the one line must hold)
