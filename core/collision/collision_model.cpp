@@ -1,43 +1,86 @@
 #include "collision/collision_model.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "parallel/particle_shares.hpp"
 
 namespace mps {
 
+namespace {
+
+// The unit normal of the pair where it first comes within `distance` in the step: s the pair's
+// separation r_j - r_i at the step's start, d its change over the step, dt (u_j - u_i). A pair that
+// separates over the whole step, or that passes farther than `distance`, has none. Linear motion
+// makes |s + t d| convex in t: a pair separating at the start separates all step.
+bool contact_normal(const Vec3& s, const Vec3& d, double distance, Vec3& normal) {
+  const double b = s.dot(d);
+  if (b >= 0.0) return false;
+  const double c = s.squaredNorm() - distance * distance;
+  double t = 0.0;  // already within the distance at the start
+  if (c > 0.0) {
+    const double a = d.squaredNorm();
+    const double disc = b * b - a * c;
+    if (disc < 0.0) return false;
+    t = (-b - std::sqrt(disc)) / a;
+    if (t > 1.0) return false;
+  }
+  const Vec3 contact = s + t * d;
+  const double r = contact.norm();
+  if (r <= 0.0) return false;
+  normal = contact / r;
+  return true;
+}
+
+}  // namespace
+
 void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
   change_.resize(n);  // each element written below, on the threads (no serial fill first)
-  // Positions at r^n are tested where the step takes them; the search at r^n holds every pair that
-  // can meet within `distance` there while each moves less than (re - distance)/2: a Courant
-  // number below 0.8 at re = 2.1 l0.
+  // The step takes each particle from r^n to r^n + dt u: from where it stands minus dt u at r*, from
+  // where it stands at r^n. The search (at r* or r^n) holds every pair that can meet within
+  // `distance` while each moves less than (re - distance)/2: a Courant number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
-  for_each_particle(shares_, n, [&](long i) {
-    if (!particles.is_fluid(i)) {
-      change_[i] = Vec3::Zero();
-      return;
-    }
-    const Vec3 xi = particles.position[i] + ahead * particles.velocity[i];
-    Vec3 du = wall_change(particles, neighbours, i, xi);
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
-      const int j = neighbours.neighbour(k);
-      if (!collides_with(particles.type[j])) continue;
-      const Vec3 rij = particles.position[j] + ahead * particles.velocity[j] - xi;
-      const double r = rij.norm();
-      if (r >= distance_ || r <= 0.0) continue;
-      const Vec3 normal = rij / r;
-      const double approach = (particles.velocity[j] - particles.velocity[i]).dot(normal);
-      if (approach < 0.0) du += factor * approach * normal;
-    }
-    change_[i] = du;
-  });
   const double shift = at_predicted ? dt : 0.0;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    particles.velocity[i] += change_[i];
-    particles.position[i] += shift * change_[i];
+  fixed_partners_hit_.resize(n);
+  for (auto& hit : fixed_partners_hit_) hit.clear();
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    for_each_particle(shares_, n, [&](long i) {
+      if (!particles.is_fluid(i)) {
+        change_[i] = Vec3::Zero();
+        return;
+      }
+      const Vec3 end_i = particles.position[i] + ahead * particles.velocity[i];
+      const Vec3 start_i = end_i - dt * particles.velocity[i];
+      Vec3 du = wall_change(particles, neighbours, i, end_i);
+      auto& hit = fixed_partners_hit_[i];
+      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+        const int j = neighbours.neighbour(k);
+        if (!collides_with(particles.type[j])) continue;
+        const bool fixed = !particles.is_fluid(j);
+        if (fixed && std::find(hit.begin(), hit.end(), j) != hit.end()) continue;
+        const Vec3 start_j = particles.position[j] + ahead * particles.velocity[j] - dt * particles.velocity[j];
+        const Vec3 relative = particles.velocity[j] - particles.velocity[i];
+        Vec3 normal;
+        if (!contact_normal(start_j - start_i, dt * relative, distance_, normal)) continue;
+        const double approach = relative.dot(normal);
+        if (approach >= 0.0) continue;
+        du += factor * approach * normal;
+        if (fixed) hit.push_back(j);
+      }
+      change_[i] = du;
+    });
+    long changed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : changed)
+    for (long i = 0; i < n; ++i) {
+      if (change_[i].isZero(0.0)) continue;
+      particles.velocity[i] += change_[i];
+      particles.position[i] += shift * change_[i];
+      ++changed;
+    }
+    if (changed == 0) return;
   }
 }
 

@@ -25,7 +25,21 @@ class CollisionModel {
 
 // The pair collision of Koshizuka et al. (1998), as in [mps.c]: a fluid particle approaching a
 // partner closer than `distance` loses (1 + e)/2 of their normal relative velocity (equal masses),
-// e the restitution coefficient. Which particles are partners is the model's.
+// e the restitution coefficient. Which particles are partners is the model's. Two departures from
+// [mps.c], which tests each pair once, where the step ends:
+// - A pair collides when it comes within `distance` at any time of the step (r^n to r^n + dt u),
+//   along its normal where it first does. Tested where the step ends, a pair that passes through
+//   the distance within the step is seen separating, or not at all: on the dam break at l0 =
+//   0.012 m and dt = 1.4 ms (paper-original, step 1068) a plunging-jet particle and a surge particle
+//   meeting at 4.7 m/s went from 0.62 l0 to 0.29 l0 in one step with almost no normal approach left at
+//   the end, got 14 kPa from the number-density source and were thrown apart at 10 m/s.
+// - A velocity change moves its particle by dt du (at r*), which can take it within `distance` of a
+//   third particle that the pass saw apart (step 1051 of the same run: a jet particle stopped by the
+//   surge was left 0.25 l0 under the next jet particle, which got 22 kPa and 24 m/s). The passes
+//   repeat, each from the state the last left and on every particle at once (the result does not
+//   depend on the thread count), until none changes a velocity, at most kMaxPasses (the dam break
+//   needs three). A fixed partner (wall, dummy) leaves the particle approaching by design (the
+//   equal-mass impulse of [mps.c]): it collides with a particle once a step, not again each pass.
 class PairCollision : public CollisionModel {
  public:
   PairCollision(double distance, double restitution) : distance_(distance), restitution_(restitution) {}
@@ -40,9 +54,11 @@ class PairCollision : public CollisionModel {
   double restitution() const { return restitution_; }
 
  private:
+  static constexpr int kMaxPasses = 16;
   double distance_;
   double restitution_;
   std::vector<Vec3> change_;
+  std::vector<std::vector<int>> fixed_partners_hit_;  // per fluid particle, in this step
   // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
   ParticleShares shares_;
 };

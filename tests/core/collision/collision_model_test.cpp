@@ -3,6 +3,9 @@
 // particle crosses (issue 3).
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "collision/collision_model.hpp"
 
 namespace {
@@ -60,6 +63,55 @@ TEST(CollisionModel, AtStartPositionsPairsAreTestedWhereTheStepTakesThemAndNothi
   Pair opening(mps::ParticleType::wall, 0.4, -1.0, 0.0);
   opening.collision.apply(opening.particles, opening.neighbours, kDt, false);
   EXPECT_EQ(opening.u(0), -1.0);
+}
+
+// Fluid particles at r^n with their velocities; the search reaches 2.1 l0.
+struct Cloud {
+  mps::Particles particles;
+  mps::NeighbourSearch neighbours;
+  mps::CollisionKoshizuka collision{0.5 * kL0, kRestitution};
+
+  explicit Cloud(const std::vector<std::pair<mps::Vec3, mps::Vec3>>& positions_and_velocities) {
+    for (const auto& [x, u] : positions_and_velocities) particles.add(x, u, mps::ParticleType::fluid);
+    neighbours.configure(mps::Vec3::Constant(-5 * kL0), mps::Vec3::Constant(5 * kL0), 2.1 * kL0, 2);
+    neighbours.build(particles.position, particles.type);
+  }
+};
+
+// A pair that passes through the collision distance within the step: 0.8 l0 apart along x and 0.3 l0
+// along y at r^n, closing along x by 1.6 l0 in the step, so that where the step ends they are 0.85 l0
+// apart (the test there, [mps.c]'s, sees nothing). They first touch at a quarter of the step, where
+// r_ij = (0.4, 0.3) l0: the normal (0.8, 0.6) takes (1 + e)/2 of the approach 1.28 l0/dt along it.
+TEST(CollisionModel, APairThatPassesThroughTheDistanceWithinTheStepCollidesWhereItFirstTouches) {
+  const double speed = 0.8 * kL0 / kDt;
+  Cloud pair({{mps::Vec3::Zero(), mps::Vec3(speed, 0.0, 0.0)},
+              {mps::Vec3(0.8 * kL0, 0.3 * kL0, 0.0), mps::Vec3(-speed, 0.0, 0.0)}});
+  pair.collision.apply(pair.particles, pair.neighbours, kDt, false);
+  const mps::Vec3 normal(0.8, 0.6, 0.0);
+  const mps::Vec3 change = -0.5 * (1.0 + kRestitution) * (2.0 * speed * normal.x()) * normal;
+  EXPECT_NEAR((pair.particles.velocity[0] - mps::Vec3(speed, 0.0, 0.0) - change).norm(), 0.0, 1e-12 * speed);
+  EXPECT_NEAR((pair.particles.velocity[0] + pair.particles.velocity[1]).norm(), 0.0, 1e-12 * speed);
+}
+
+// B runs into A, which C rests 0.55 l0 behind (at r*, the PND step): the collision moves A by dt times
+// its change, 0.3 l0 toward C, and A would end the step 0.25 l0 from C and closing. The passes go on
+// until no pair within the distance closes in; momentum is kept.
+TEST(CollisionModel, APushOntoAThirdParticleIsResolvedByTheNextPass) {
+  const double speed = 0.5 * kL0 / kDt;
+  Cloud line({{mps::Vec3(-0.55 * kL0, 0.0, 0.0), mps::Vec3::Zero()},            // C
+              {mps::Vec3::Zero(), mps::Vec3::Zero()},                            // A
+              {mps::Vec3(0.4 * kL0, 0.0, 0.0), mps::Vec3(-speed, 0.0, 0.0)}});  // B
+  line.collision.apply(line.particles, line.neighbours, kDt, true);
+  const auto& x = line.particles.position;
+  const auto& u = line.particles.velocity;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const mps::Vec3 rij = x[j] - x[i];
+      if (rij.norm() < 0.5 * kL0) EXPECT_GE((u[j] - u[i]).dot(rij), 0.0) << "pair " << i << ", " << j;
+    }
+  }
+  EXPECT_LT(u[0].x(), 0.0);  // C was hit
+  EXPECT_NEAR(u[0].x() + u[1].x() + u[2].x(), -speed, 1e-12 * speed);
 }
 
 // A floor of two wall and two dummy layers under y = 0 (particles at x = (k + 1/2) l0, y = -(m + 1/2) l0,
