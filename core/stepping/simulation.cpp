@@ -29,11 +29,6 @@ Particles particles_of_boxes(const CaseSpec& spec) {
   return build_particles(spec);
 }
 
-// A particle that moves more than 2 l0 in one step can cross the two wall layers: the run
-// is then unstable. (Measured: at l0 = 0.012 m, dt = 1.4 ms, single spray particles of the
-// dam break's second impact reach Courant 1.35 while the flow stays sound.)
-constexpr double kCourantLimit = 2.0;
-
 }  // namespace
 
 Simulation::Simulation(const CaseSpec& spec) : Simulation(spec, particles_of_boxes(spec)) {}
@@ -42,7 +37,8 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
     : spec_(spec),
       particles_(std::move(particles)),
       models_(make_models(spec.solver, spec.l0, spec.dimension)),
-      probes_(spec.probes, particles_, std::sqrt(spec.dimension) * spec.l0) {
+      probes_(spec.probes, particles_, std::sqrt(spec.dimension) * spec.l0),
+      courant_limit_(blow_up_courant_limit(spec)) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
   use_default_loop_schedule();
   const int d = spec_.dimension;
@@ -298,6 +294,7 @@ void Simulation::step(double step_dt) {
     mark_lost_particles();
     neighbours_.build(particles_.position, particles_.type);
   }
+  double collision_speed = 0.0;
   if (models_.collision) {
     PhaseTimer::Scope scope(timer_, "collision");
     PhaseTimer::Scope model_scope(timer_, "model:collision");
@@ -305,6 +302,8 @@ void Simulation::step(double step_dt) {
     check_finite("velocity", particles_.velocity, "the collision step");
     check_finite("position", particles_.position, "the collision step");
     if (at_predicted) neighbours_.refresh(particles_.position);  // at r^n nothing moved
+    // At r* the particles stood where this speed took them; at r^n it is the u* the pressure reads.
+    collision_speed = fastest_fluid_speed();
   }
   PressureStats pressure_stats;
   {
@@ -345,15 +344,13 @@ void Simulation::step(double step_dt) {
       PhaseTimer::Scope model_scope(timer_, "model:gradient");
       models_.gradient->accelerate(particles_, neighbours_, *models_.kernel, scales_.gradient, rho, work_);
     }
-    double max_speed = 0.0;
     // Eq. 32 second half and eq. 33: u^{n+1} = u* - (dt/rho) grad p; r^{n+1} = r^n + dt u^{n+1}.
-#pragma omp parallel for schedule(static) reduction(max : max_speed)
+#pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       if (!particles_.is_fluid(i)) continue;
       particles_.velocity[i] += dt * work_[i];
       const Vec3& base = at_predicted ? start_position_[i] : particles_.position[i];
       particles_.position[i] = base + dt * particles_.velocity[i];
-      max_speed = std::max(max_speed, particles_.velocity[i].norm());
     }
     check_finite("velocity", particles_.velocity, "the pressure correction");
     check_finite("position", particles_.position, "the pressure correction");
@@ -361,8 +358,10 @@ void Simulation::step(double step_dt) {
       PhaseTimer::Scope model_scope(timer_, "model:collision");
       models_.collision->after_correction(particles_, neighbours_, dt);
     }
+    // The step's Courant number: its fastest velocity, the collision step's or the end's (with the
+    // end-of-step collision), before the particles that left the domain are stopped.
+    stats_.courant = std::max(collision_speed, fastest_fluid_speed()) * dt / spec_.l0;
     mark_lost_particles();
-    stats_.courant = max_speed * dt / spec_.l0;
   }
   ++stats_.steps;
   stats_.max_speed = stats_.courant * spec_.l0 / dt;
@@ -374,12 +373,23 @@ void Simulation::step(double step_dt) {
   stats_.solver_iterations_last = pressure_stats.iterations;
   stats_.solver_iterations_total += pressure_stats.iterations;
   stats_.solver_iterations_max = std::max(stats_.solver_iterations_max, pressure_stats.iterations);
-  if (stats_.courant > kCourantLimit) {
+  if (stats_.courant > courant_limit_) {
     std::ostringstream why;
-    why << "Courant number " << stats_.courant << " exceeded " << kCourantLimit << " at step " << stats_.steps
-        << " (t = " << time() << " s): reduce time.dt";
+    why << "Courant number " << stats_.courant << " exceeded " << courant_limit_ << " at step " << stats_.steps
+        << " (t = " << time() << " s): a particle moved farther in one step than the " << courant_limit_
+        << " wall layers of the thinnest wall; reduce time.dt";
     throw SimulationFailure(why.str());
   }
+}
+
+double Simulation::fastest_fluid_speed() const {
+  const long n = static_cast<long>(particles_.size());
+  double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
+  for (long i = 0; i < n; ++i) {
+    if (particles_.is_fluid(i)) fastest = std::max(fastest, particles_.velocity[i].norm());
+  }
+  return fastest;
 }
 
 }  // namespace mps

@@ -21,7 +21,9 @@ namespace mps {
 
 struct RunStatistics {
   long steps = 0;
-  double courant = 0.0;      // of the last step: max |u| dt / l0
+  // Of the last step: max |u| dt / l0 over the fluid's velocities after the collision step and at
+  // the step's end.
+  double courant = 0.0;
   double max_courant = 0.0;
   long solver_iterations_total = 0;
   int solver_iterations_max = 0;
@@ -31,7 +33,7 @@ struct RunStatistics {
   // dt, time is steps x dt and these stay 0.
   double time = 0.0;
   double dt = 0.0;
-  double max_speed = 0.0;  // of the fluid after the last step
+  double max_speed = 0.0;  // of the fluid in the last step (its Courant number's)
   // Pressure solves that missed their tolerance (solver.linear_solver.on_unconverged = "warn" lets the
   // run go on past them), the largest relative residual among them and the step it ended.
   long unconverged_solves = 0;
@@ -68,6 +70,8 @@ class Simulation {
   const ReferenceScales& scales() const { return scales_; }
   const ProbeSet& probes() const { return probes_; }
   const RunStatistics& statistics() const { return stats_; }
+  // A step whose Courant number is above this stops the run (blow_up_courant_limit).
+  int courant_limit() const { return courant_limit_; }
   const PhaseTimer& timer() const { return timer_; }
   // The case's dt against the Courant, viscous and acoustic bounds, one line per violation
   // (time_step_limits.hpp), found when the run was built.
@@ -116,6 +120,7 @@ class Simulation {
   // g at the step's start: the case's gravity, ramped in over physics.gravity_ramp_time (gravity_ramp.hpp).
   Vec3 gravity() const;
   void mark_lost_particles();
+  double fastest_fluid_speed() const;
   template <typename Value>
   void check_finite(const char* field, const std::vector<Value>& values, const char* phase) const;
   [[noreturn]] void fail(const std::string& cause) const;
@@ -127,6 +132,7 @@ class Simulation {
   SolverModels models_;
   ReferenceScales scales_;
   ProbeSet probes_;
+  int courant_limit_;  // blow_up_courant_limit (time_step_limits.hpp)
   NeighbourSearch neighbours_;
   PhaseTimer timer_;
   RunStatistics stats_;

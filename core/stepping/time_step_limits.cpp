@@ -24,6 +24,15 @@ double estimated_max_speed(const Particles& particles, const Vec3& gravity) {
   return std::max(std::sqrt(2.0 * g * height), fastest);
 }
 
+int blow_up_courant_limit(const CaseSpec& spec) {
+  constexpr int kDefaultWallLayers = 2;
+  int fewest = std::numeric_limits<int>::max();
+  for (const auto& tank : spec.tanks) fewest = std::min(fewest, tank.wall_layers);
+  for (const auto& box : spec.solid_boxes) fewest = std::min(fewest, box.wall_layers);
+  for (const auto& solid : spec.mesh_solids) fewest = std::min(fewest, solid.wall_layers);
+  return fewest == std::numeric_limits<int>::max() ? kDefaultWallLayers : fewest;
+}
+
 double courant_time_step(double courant, double l0, double speed) {
   return speed > 0.0 ? courant * l0 / speed : std::numeric_limits<double>::infinity();
 }

@@ -18,6 +18,12 @@ constexpr double kCourantWarning = 0.3;
 // C of the acoustic bound: the top of the 0.1-0.4 range of WC-MPS and EMPS (EQUATIONS.md D).
 constexpr double kAcousticCourantWarning = 0.4;
 
+// The Courant number above which a step stops the run as blown up: the fewest wall layers of any
+// wall of the scene (tanks, solid boxes, solids), since a particle that moves farther than that in
+// one step can cross the wall (and at that speed the step resolves nothing); 2, a wall's default
+// layers, in a scene without walls.
+int blow_up_courant_limit(const CaseSpec& spec);
+
 // The speed a step must resolve: sqrt(2 g H) over the fluid's height H, or the fastest initial speed.
 double estimated_max_speed(const Particles& particles, const Vec3& gravity);
 

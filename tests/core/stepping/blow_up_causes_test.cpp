@@ -3,6 +3,7 @@
 // NaN in a named field. Each cause is triggered on a small 2D tank (l0 = 0.05 m, the case's default pnd solver).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -10,6 +11,7 @@
 #include "io/case_reader.hpp"
 #include "model/errors.hpp"
 #include "stepping/simulation.hpp"
+#include "stepping/time_step_limits.hpp"
 
 namespace {
 
@@ -66,6 +68,53 @@ TEST(BlowUpCauses, CourantNumberAboveTwoStopsAtTheStepThatPassesIt) {
   const std::string why = failure_of(sim, 40);
   EXPECT_TRUE(has(why, "Courant number") && has(why, "exceeded 2") && has(why, "at step 26 ")) << why;
   EXPECT_EQ(sim.steps(), 26);
+}
+
+// The limit is the layers of the thinnest wall: with one layer the same block stops at the first step
+// above 1, k = 13 (C = 1.02).
+TEST(BlowUpCauses, TheCourantLimitIsTheLayersOfTheThinnestWall) {
+  auto c = pool_case();
+  c["time"]["dt"] = 0.02;
+  c["geometry"] = nlohmann::json::parse(R"({"tanks": [{"min": [0, 0], "max": [1, 4], "wall_layers": 1}],
+                                           "fluid_boxes": [{"min": [0.4, 3.7], "max": [0.6, 3.9]}]})");
+  mps::Simulation sim(mps::parse_case(c, "case.json"));
+  EXPECT_EQ(sim.courant_limit(), 1);
+  const std::string why = failure_of(sim, 40);
+  EXPECT_TRUE(has(why, "Courant number") && has(why, "exceeded 1 at step 13 ")) << why;
+
+  // Every kind of wall counts: a tank, a solid box, a solid shape (here a polygon).
+  auto walls = pool_case();
+  walls["geometry"]["tanks"][0]["wall_layers"] = 4;
+  walls["geometry"]["solid_boxes"] = nlohmann::json::parse(R"([{"min": [0.7, 0.0], "max": [0.9, 0.2], "wall_layers": 3}])");
+  walls["geometry"]["solids"] =
+      nlohmann::json::parse(R"([{"polygon": [[0.6, 0.6], [0.8, 0.6], [0.8, 0.8]], "wall_layers": 2}])");
+  EXPECT_EQ(mps::blow_up_courant_limit(mps::parse_case(walls, "case.json")), 2);
+  walls["geometry"]["solids"][0]["wall_layers"] = 5;
+  EXPECT_EQ(mps::blow_up_courant_limit(mps::parse_case(walls, "case.json")), 3);
+  walls["geometry"]["solid_boxes"][0]["wall_layers"] = 6;
+  EXPECT_EQ(mps::blow_up_courant_limit(mps::parse_case(walls, "case.json")), 4);
+}
+
+// The Courant number is the step's fastest velocity, the end-of-step collision's included: with
+// dynamic stabilisation (which acts where the step ends), a particle planted 0.3 l0 from its
+// neighbour is pushed out at the end of the step, and the step's Courant number is that speed.
+TEST(BlowUpCauses, TheCourantNumberCountsTheVelocityOfTheEndOfStepCollision) {
+  auto c = pool_case();
+  c["solver"] = {{"collision", "dynamic_stabilisation"}};
+  mps::Simulation sim(mps::parse_case(c, "case.json"));
+  mps::SimulationState state = sim.state();
+  const std::size_t i = inner_fluid(state.particles);
+  ASSERT_LT(i, state.particles.size());
+  state.particles.position[i][0] += 0.7 * 0.05;  // 0.3 l0 from its right neighbour
+  sim.restore(state);
+  ASSERT_EQ(failure_of(sim, 1), "");
+  double fastest = 0.0;
+  const mps::Particles& p = sim.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (p.is_fluid(k)) fastest = std::max(fastest, p.velocity[k].norm());
+  }
+  EXPECT_GT(fastest * 0.001 / 0.05, 0.1);
+  EXPECT_DOUBLE_EQ(sim.statistics().courant, fastest * 0.001 / 0.05);
 }
 
 // A NaN in the warm start (the last step's pressure) spreads through the solve.
