@@ -13,10 +13,10 @@ namespace mps {
 class CollisionModel {
  public:
   virtual ~CollisionModel() = default;
-  // Adjusts the fluid velocities u* so that no pair comes closer than the model's distance at the
-  // predicted positions r* = r^n + dt u*. With `at_predicted` the particles stand at r* (the PND
-  // step) and move by the velocity change times dt; otherwise they stand at r^n (the divergence
-  // step, which keeps r^n for its pressure): pairs are tested at r^n + dt u* and nothing moves.
+  // Adjusts the fluid velocities u* so that no pair comes closer than the model's distance on the
+  // way from r^n to the predicted positions r* = r^n + dt u*. With `at_predicted` the particles
+  // stand at r* (the PND step) and move by the velocity change times dt; otherwise they stand at r^n
+  // (the divergence step, which keeps r^n for its pressure) and nothing moves.
   virtual void apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) = 0;
   // After the pressure correction, on u^{n+1} and r^{n+1} = r^n + dt u^{n+1}; `neighbours` is the
   // search the pressure used. A velocity change du moves the particle by dt du.
