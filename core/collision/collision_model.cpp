@@ -46,16 +46,29 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
   const double shift = at_predicted ? dt : 0.0;
   fixed_partners_hit_.resize(n);
   for (auto& hit : fixed_partners_hit_) hit.clear();
+  moved_.resize(n);
+  hit_grew_.resize(n);
+  // After the first pass only a particle that moved, or has a partner that did, can find a
+  // different change; the others would find none again.
+  const auto retested = [&](long i) {
+    if (moved_[i]) return true;
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+      if (moved_[neighbours.neighbour(k)]) return true;
+    }
+    return false;
+  };
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     for_each_particle(shares_, n, [&](long i) {
-      if (!particles.is_fluid(i)) {
+      if (!particles.is_fluid(i) || (pass > 0 && !retested(i))) {
         change_[i] = Vec3::Zero();
+        hit_grew_[i] = 0;
         return;
       }
       const Vec3 end_i = particles.position[i] + ahead * particles.velocity[i];
       const Vec3 start_i = end_i - dt * particles.velocity[i];
       Vec3 du = wall_change(particles, neighbours, i, end_i);
       auto& hit = fixed_partners_hit_[i];
+      const std::size_t hits_before = hit.size();
       for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
         const int j = neighbours.neighbour(k);
         if (!collides_with(particles.type[j])) continue;
@@ -71,11 +84,13 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
         if (fixed) hit.push_back(j);
       }
       change_[i] = du;
+      hit_grew_[i] = hit.size() != hits_before;
     });
     long changed = 0;
 #pragma omp parallel for schedule(static) reduction(+ : changed)
     for (long i = 0; i < n; ++i) {
-      if (change_[i].isZero(0.0)) continue;
+      moved_[i] = !change_[i].isZero(0.0) || hit_grew_[i];
+      if (!moved_[i]) continue;
       particles.velocity[i] += change_[i];
       particles.position[i] += shift * change_[i];
       ++changed;

@@ -3,6 +3,7 @@
 // PND pressure explodes (EQUATIONS.md section B, PND step 3), and against
 // particles crossing the wall.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "neighbours/neighbour_search.hpp"
@@ -59,6 +60,8 @@ class PairCollision : public CollisionModel {
   double restitution_;
   std::vector<Vec3> change_;
   std::vector<std::vector<int>> fixed_partners_hit_;  // per fluid particle, in this step
+  std::vector<std::uint8_t> moved_;     // changed by the last pass
+  std::vector<std::uint8_t> hit_grew_;  // a fixed partner added to its list in this pass
   // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
   ParticleShares shares_;
 };
