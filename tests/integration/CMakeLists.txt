@@ -96,10 +96,11 @@ add_test(NAME integration.time_step_warnings_adaptive_dt_and_output_fields
 
 # Issue 7, stability at the extremes: H/l0 = 200, a drop on still water, a thin film running up a wall,
 # and the dam break at the dt just under and over the limit of tests/benchmarks/stability_limits.py.
-# paper-original, l0 = 0.04 m: every run sampled at C <= 0.42 was stable, every one at C >= 0.62 blew
-# up, and between them the outcome alternates from one C to the next (docs/stability.md, 'The largest
-# stable time step'):
-# C = 0.36 and 0.70 lie outside that band.
+# paper-original, l0 = 0.04 m, to t = 0.9 s, with the collision tested over the whole step
+# (core/collision/collision_model.hpp; before it every run at C <= 0.42 was stable and every one at
+# C >= 0.62 blew up): stable at C = 0.45, 0.5, 0.55, 0.6 and 0.7 by the bisection's criteria, fluid
+# through a wall at 0.65, 0.75 and 1.0, blown up at 0.8, 0.85, 0.9, 0.95, 1.1, 1.3 and 1.6:
+# C = 0.5 and 1.1 lie outside that band.
 set(MPS_EXTREMES ${CMAKE_CURRENT_SOURCE_DIR}/extreme_cases)
 add_test(NAME integration.extremes_tall_column_h_over_l0_200
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
@@ -112,7 +113,7 @@ add_test(NAME integration.extremes_film_running_up_a_wall
           ${MPS_TEST_OUTPUT}/extremes film)
 add_test(NAME integration.extremes_dt_just_under_and_over_the_limit
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/extremes_check.py $<TARGET_FILE:mps>
-          ${MPS_TEST_OUTPUT}/extremes dt_limit paper-original 0.04 0.36 0.70)
+          ${MPS_TEST_OUTPUT}/extremes dt_limit paper-original 0.04 0.5 1.1)
 # Still water for 20 s (cases/hydrostatic, l0 = 0.02 m, H/l0 = 30, water's viscosity): the fastest particle
 # of any step under 1 % of sqrt(gH). Each setting removes one seed of the motion (docs/stability.md,
 # 'Still water'): the divergence source (no number-density source to read the cut neighbourhoods), the gradient
