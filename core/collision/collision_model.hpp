@@ -31,15 +31,16 @@ class CollisionModel {
 // - A pair collides when it comes within `distance` at any time of the step (r^n to r^n + dt u),
 //   along its normal where it first does. Tested where the step ends, a pair that passes through
 //   the distance within the step is seen separating, or not at all: on the dam break at l0 =
-//   0.012 m and dt = 1.4 ms (paper-original, step 1068) a plunging-jet particle and a surge particle
+//   0.012 m and dt = 1.4 ms (paper-original, with the passes below, step 1068) a plunging-jet particle and a surge particle
 //   meeting at 4.7 m/s went from 0.62 l0 to 0.29 l0 in one step with almost no normal approach left at
 //   the end, got 14 kPa from the number-density source and were thrown apart at 10 m/s.
 // - A velocity change moves its particle by dt du (at r*), which can take it within `distance` of a
-//   third particle that the pass saw apart (step 1051 of the same run: a jet particle stopped by the
+//   third particle that the pass saw apart (step 1051 of that run with the whole-step test and one pass: a jet particle stopped by the
 //   surge was left 0.25 l0 under the next jet particle, which got 22 kPa and 24 m/s). The passes
 //   repeat, each from the state the last left and on every particle at once (the result does not
-//   depend on the thread count), until none changes a velocity, at most kMaxPasses (the dam break
-//   needs three). A fixed partner (wall, dummy) leaves the particle approaching by design (the
+//   depend on the thread count), until none changes a velocity, at most kMaxPasses (paper-divergence's
+//   dam break at l0 0.012 m needed up to 13, most steps 1-8; a pass after the first tests only the
+//   particles that moved or have a partner that did). A fixed partner (wall, dummy) leaves the particle approaching by design (the
 //   equal-mass impulse of [mps.c]): it collides with a particle once a step, not again each pass.
 class PairCollision : public CollisionModel {
  public:
