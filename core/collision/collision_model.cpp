@@ -35,7 +35,7 @@ bool contact_normal(const Vec3& s, const Vec3& d, double distance, Vec3& normal)
 
 }  // namespace
 
-void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
+bool PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
   change_.resize(n);  // each element written below, on the threads (no serial fill first)
   // The step takes each particle from r^n to r^n + dt u: from where it stands minus dt u at r*, from
@@ -95,8 +95,9 @@ void PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
       particles.position[i] += shift * change_[i];
       ++changed;
     }
-    if (changed == 0) return;
+    if (changed == 0) return true;
   }
+  return false;
 }
 
 void CollisionWallSurface::after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) {

@@ -17,8 +17,9 @@ class CollisionModel {
   // Adjusts the fluid velocities u* so that no pair comes closer than the model's distance on the
   // way from r^n to the predicted positions r* = r^n + dt u*. With `at_predicted` the particles
   // stand at r* (the PND step) and move by the velocity change times dt; otherwise they stand at r^n
-  // (the divergence step, which keeps r^n for its pressure) and nothing moves.
-  virtual void apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) = 0;
+  // (the divergence step, which keeps r^n for its pressure) and nothing moves. Returns false where
+  // the model gave up with pairs still closing in (the run counts such steps, summary.json).
+  virtual bool apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) = 0;
   // After the pressure correction, on u^{n+1} and r^{n+1} = r^n + dt u^{n+1}; `neighbours` is the
   // search the pressure used. A velocity change du moves the particle by dt du.
   virtual void after_correction(Particles&, const NeighbourSearch&, double) {}
@@ -45,7 +46,8 @@ class CollisionModel {
 class PairCollision : public CollisionModel {
  public:
   PairCollision(double distance, double restitution) : distance_(distance), restitution_(restitution) {}
-  void apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) final;
+  // False where kMaxPasses passes ended and the last still changed a velocity.
+  bool apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) final;
 
  protected:
   virtual bool collides_with(ParticleType partner) const = 0;

@@ -21,7 +21,7 @@ class DynamicStabilisation final : public CollisionModel {
  public:
   explicit DynamicStabilisation(double distance) : distance_(distance) {}
   // Before the pressure nothing is done: DS acts with the pressure gradient, where the step ends.
-  void apply(Particles&, const NeighbourSearch&, double, bool) override {}
+  bool apply(Particles&, const NeighbourSearch&, double, bool) override { return true; }
   void after_correction(Particles& particles, const NeighbourSearch& neighbours, double dt) override;
 
  private:

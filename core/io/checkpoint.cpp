@@ -8,8 +8,9 @@ namespace {
 
 constexpr char kMagic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '\0'};
 // Bump when the layout below changes: an older file is then refused, not misread.
-// 2: the statistics carry the adaptive time, dt and speed; 3: and the unconverged solves
-constexpr std::uint32_t kVersion = 3;
+// 2: the statistics carry the adaptive time, dt and speed; 3: and the unconverged solves; 4: and
+// the unsettled collision steps
+constexpr std::uint32_t kVersion = 4;
 
 void put_particles(BinaryRecordWriter& out, const Particles& p) {
   out.put<std::int32_t>(p.dimension);
@@ -55,6 +56,8 @@ void put_statistics(BinaryRecordWriter& out, const RunStatistics& s) {
   out.put<std::int64_t>(s.unconverged_solves);
   out.put(s.worst_unconverged_residual);
   out.put<std::int64_t>(s.worst_unconverged_step);
+  out.put<std::int64_t>(s.unsettled_collision_steps);
+  out.put<std::int64_t>(s.first_unsettled_collision_step);
 }
 
 RunStatistics get_statistics(BinaryRecordReader& in) {
@@ -72,7 +75,10 @@ RunStatistics get_statistics(BinaryRecordReader& in) {
   s.unconverged_solves = in.get<std::int64_t>();
   s.worst_unconverged_residual = in.get<double>();
   s.worst_unconverged_step = in.get<std::int64_t>();
-  if (s.steps < 0 || s.unconverged_solves < 0) in.fail("a negative step or solve count");
+  s.unsettled_collision_steps = in.get<std::int64_t>();
+  s.first_unsettled_collision_step = in.get<std::int64_t>();
+  if (s.steps < 0 || s.unconverged_solves < 0 || s.unsettled_collision_steps < 0)
+    in.fail("a negative step, solve or collision count");
   return s;
 }
 

@@ -242,6 +242,19 @@ void Simulation::note_unconverged_solve(const PressureStats& solve) {
   throw SimulationFailure(why.str());
 }
 
+void Simulation::note_unsettled_collision() {
+  if (stats_.unsettled_collision_steps++ == 0) stats_.first_unsettled_collision_step = stats_.steps + 1;
+}
+
+std::string Simulation::unsettled_collisions_warning() const {
+  if (stats_.unsettled_collision_steps == 0) return "";
+  std::ostringstream text;
+  text << stats_.unsettled_collision_steps << " collision step" << (stats_.unsettled_collision_steps == 1 ? "" : "s")
+       << " (the first at step " << stats_.first_unsettled_collision_step
+       << ") ended their passes with pairs still closing in within solver.collision_distance";
+  return text.str();
+}
+
 std::string Simulation::unconverged_solves_warning() const {
   if (stats_.unconverged_solves == 0 || spec_.solver.linear_solver.on_unconverged != "warn") return "";
   std::ostringstream text;
@@ -298,7 +311,7 @@ void Simulation::step(double step_dt) {
   if (models_.collision) {
     PhaseTimer::Scope scope(timer_, "collision");
     PhaseTimer::Scope model_scope(timer_, "model:collision");
-    models_.collision->apply(particles_, neighbours_, dt, at_predicted);
+    if (!models_.collision->apply(particles_, neighbours_, dt, at_predicted)) note_unsettled_collision();
     check_finite("velocity", particles_.velocity, "the collision step");
     check_finite("position", particles_.position, "the collision step");
     if (at_predicted) neighbours_.refresh(particles_.position);  // at r^n nothing moved

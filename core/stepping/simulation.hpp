@@ -39,6 +39,10 @@ struct RunStatistics {
   long unconverged_solves = 0;
   double worst_unconverged_residual = 0.0;
   long worst_unconverged_step = 0;
+  // Steps whose collision passes ran out with pairs still closing in (PairCollision::kMaxPasses),
+  // and the first of them.
+  long unsettled_collision_steps = 0;
+  long first_unsettled_collision_step = 0;
   double mean_solver_iterations() const {
     return steps > 0 ? static_cast<double>(solver_iterations_total) / static_cast<double>(steps) : 0.0;
   }
@@ -79,6 +83,8 @@ class Simulation {
   // What a run that went on past solves that missed their tolerance (on_unconverged = "warn") says at
   // its end; "" when there were none.
   std::string unconverged_solves_warning() const;
+  // What a run whose collision step gave up with pairs still closing in says at the end ("" if none).
+  std::string unsettled_collisions_warning() const;
   // The models this case runs, by catalogue category, and the step time spent in each
   // (PhaseTimer keys model_time_key(category)); the kernel's is the number density's.
   std::vector<std::pair<std::string, std::string>> active_models() const;
@@ -126,6 +132,7 @@ class Simulation {
   [[noreturn]] void fail(const std::string& cause) const;
   // Counts a solve that missed its tolerance and stops the run unless on_unconverged = "warn".
   void note_unconverged_solve(const PressureStats& solve);
+  void note_unsettled_collision();
 
   CaseSpec spec_;
   Particles particles_;

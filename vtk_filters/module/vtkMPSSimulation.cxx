@@ -188,6 +188,9 @@ int vtkMPSSimulation::RequestData(vtkInformation*, vtkInformationVector**, vtkIn
     if (const std::string solves = simulation.unconverged_solves_warning(); !solves.empty()) {
       vtkWarningMacro(<< solves << " (up to t = " << simulation.time() << " s)");
     }
+    if (const std::string collisions = simulation.unsettled_collisions_warning(); !collisions.empty()) {
+      vtkWarningMacro(<< collisions << " (up to t = " << simulation.time() << " s)");
+    }
   } catch (const std::exception& e) {
     // mps::InputError (bad case) or mps::SimulationFailure (the run blew up): report, output nothing.
     vtkErrorMacro(<< e.what());

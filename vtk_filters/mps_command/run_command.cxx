@@ -218,5 +218,8 @@ int mps_run(const std::vector<std::string>& args) {
   if (const std::string solves = sim.unconverged_solves_warning(); !solves.empty()) {
     std::cerr << "mps: warning: " << solves << "\n";
   }
+  if (const std::string collisions = sim.unsettled_collisions_warning(); !collisions.empty()) {
+    std::cerr << "mps: warning: " << collisions << "\n";
+  }
   return code;
 }

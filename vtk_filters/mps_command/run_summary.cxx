@@ -53,6 +53,8 @@ nlohmann::json run_summary(const mps::Simulation& simulation, const std::string&
           ? nlohmann::json(nullptr)
           : nlohmann::json{{"relative_residual", stats.worst_unconverged_residual}, {"step", stats.worst_unconverged_step}};
   if (const std::string solves = simulation.unconverged_solves_warning(); !solves.empty()) s["warnings"].push_back(solves);
+  s["unsettled_collision_steps"] = stats.unsettled_collision_steps;
+  if (const std::string c = simulation.unsettled_collisions_warning(); !c.empty()) s["warnings"].push_back(c);
   // All particles (fluid, wall, dummy) take part in every step; the fluid-only rate is given too.
   const double particle_steps = static_cast<double>(p.size()) * static_cast<double>(stats.steps);
   s["particle_steps_per_second"] = step_time > 0.0 ? particle_steps / step_time : 0.0;

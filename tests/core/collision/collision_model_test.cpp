@@ -215,3 +215,18 @@ TEST(CollisionWallSurface, FluidPairsExchangeMomentumAsInThePairModel) {
 }
 
 }  // namespace
+
+// A row of 20 particles 0.45 l0 apart, the first running into the others at rest: each pass hands
+// the impulse on to the next pair only, so the 16 passes end with pairs still closing in, and the
+// step says so (the run counts it, summary.json); a lone pair settles within the passes.
+TEST(CollisionModel, PassesThatRunOutWithPairsStillClosingInAreReported) {
+  const double speed = 0.2 * kL0 / kDt;
+  std::vector<std::pair<mps::Vec3, mps::Vec3>> row;
+  for (int k = 0; k < 20; ++k) {
+    row.emplace_back(mps::Vec3((-4.4 + 0.45 * k) * kL0, 0.0, 0.0), mps::Vec3(k == 0 ? speed : 0.0, 0.0, 0.0));
+  }
+  Cloud chain(row);
+  EXPECT_FALSE(chain.collision.apply(chain.particles, chain.neighbours, kDt, false));
+  Cloud pair({row[0], row[1]});
+  EXPECT_TRUE(pair.collision.apply(pair.particles, pair.neighbours, kDt, false));
+}
