@@ -10,7 +10,7 @@ Runs go to OUT/runs/. Rendering needs a display: run it as `scripts/with_display
 
 usage: pvpython study.py --mps build/bin/mps --out results/dam_break_2d [--l0 0.012] [--presets a,b]
                          [--dt-factor F] [--set KEY=VALUE ...]
---dt-factor multiplies each preset's dt in both runs (a time-step study at the same l0).
+--dt-factor multiplies each preset's dt (REVIEW_DT scaled with l0) in both runs (a time-step study at the same l0).
 --set (repeatable) goes to every `mps run` after the study's own settings (l0, dt, end, output
 interval), so a variant row is one command; validation.json records the settings under "set".
 """
@@ -36,7 +36,10 @@ from run_folder import frames, read_frame  # noqa: E402
 PRESETS = ["paper-original", "paper-divergence", "paper-wc"]
 H, G, RHO = metrics.H, metrics.G, metrics.RHO
 L_SURGE = 0.146                        # Koshizuka & Oka's column width
-PAPER_L0 = 0.012                       # the spacing the presets' dt were chosen for
+PAPER_L0 = 0.012                       # the spacing of the review's dt
+# The review's time step of each simulation at PAPER_L0 (section 2): a preset leaves dt to the case,
+# so the study sets it, scaled with l0 (the same Courant number at every l0).
+REVIEW_DT = {"paper-original": 0.0014, "paper-divergence": 0.0014, "paper-wc": 0.0004}
 SNAPSHOT_TSTAR = [0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5]
 
 
@@ -48,7 +51,7 @@ def arguments():
     p.add_argument("--presets", default=",".join(PRESETS))
     p.add_argument("--tstar-end", type=float, default=7.5)
     p.add_argument("--no-render", action="store_true", help="skip the ParaView pictures")
-    p.add_argument("--dt-factor", type=float, default=1.0, help="times each preset's (l0-scaled) dt, both runs")
+    p.add_argument("--dt-factor", type=float, default=1.0, help="times each preset's (review's, l0-scaled) dt, both runs")
     p.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
                    help="a case setting for every run (mps run --set), after the study's own; repeatable")
     a = p.parse_args()
@@ -60,15 +63,8 @@ def arguments():
     return a
 
 
-def preset_dt(mps, name):
-    listing = json.loads(subprocess.run([mps, "list", "--json"], check=True, capture_output=True,
-                                        text=True).stdout)
-    return listing["preset"][name]["patch"]["time"]["dt"]
-
-
 def run(mps, case, out, preset, overrides, settings, label):
-    """One mps run; returns its summary. The dt of a preset is scaled with l0 (same Courant number);
-    `settings` (KEY=VALUE) come after the study's overrides, so they win."""
+    """One mps run; returns its summary. `settings` (KEY=VALUE) come after the study's overrides, so they win."""
     command = [mps, "run", case, "--out", out, "--preset", preset]  # its progress line shows
     for setting in [f"{key}={value}" for key, value in overrides.items()] + settings:
         command += ["--set", setting]
@@ -148,7 +144,7 @@ def main():
     end = a.tstar_end * math.sqrt(H / G)
     results, histories, fronts = {}, {}, {}
     for preset in presets:
-        dt = preset_dt(a.mps, preset) * a.l0 / PAPER_L0 * a.dt_factor
+        dt = REVIEW_DT[preset] * a.l0 / PAPER_L0 * a.dt_factor
         dam_out = os.path.join(a.out, "runs", f"dam_break_{preset}")
         s = run(a.mps, os.path.join(HERE, "case.json"), dam_out, preset,
                 {"l0": a.l0, "time.dt": dt, "time.end": end, "time.output_interval": 0.05}, a.settings,

@@ -362,7 +362,8 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
   JsonFields root(document, "", source);
   CaseSpec spec;
   spec.name = root.text("name", "case");
-  root.text("preset", "");
+  spec.preset = root.text("preset", "");
+  if (const Preset* preset = find_preset(spec.preset)) spec.preset_stable_courant = preset->largest_stable_courant;
   root.text("description", "");
   spec.dimension = root.integer("dimension", 2, 2, 3);
   spec.l0 = root.required_number("l0", 0.0, 100.0, true);

@@ -48,9 +48,20 @@ const std::vector<Preset>& presets() {
   //   too (max Courant 0.81 against 0.65), but the pressure at P moves (mean over 0.8-0.9 s 0.27 against
   //   0.21 rho g H), and with the wall normal taken over its 4 l0 search radius instead of 2.1 l0 it
   //   lost 3 at the floor-wall corner.
+  // - paper-original: collision none. The review's original MPS (section 2; EQUATIONS.md B, where the
+  //   collision step is "optional") has none, and a preset that left it to the case was a different
+  //   model on each case (the dam break's koshizuka, the still tank's none).
+  // - wall_pressure solved for all three, poisson_moment none for the Poisson two: the review's walls
+  //   are Poisson unknowns like the fluid (EQUATIONS.md C, "Wall particles") and its Laplacian is eq. 14
+  //   as printed; the hydrostatic continuation (Adami et al. 2012) and the moment term are not the review.
+  //   The linear solver stays the case's: any solve that meets its tolerance gives the same model.
+  // - no time step: the case's time.dt (or time.adaptive) decides. Each preset carries the largest
+  //   stable C = dt sqrt(2 g H) / l0 of docs/stability.md's table (the smallest over its three l0,
+  //   coarse dam break to t* 7.5), and a run whose C is above it is warned at the start
+  //   (time_step_limits.cpp). The review's dt was 1.4 ms (0.4 ms for paper-wc) at l0 = 0.012 m.
   static const std::vector<Preset> all = {
       {"paper-original",
-       "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, dt 0.0014 s",
+       "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, no collision",
        {{"solver", removing({{"kernel", "koshizuka"},
                              {"gradient", "sanchez_mondragon"},
                              {"pressure", "pnd"},
@@ -59,12 +70,15 @@ const std::vector<Preset>& presets() {
                              {"free_surface", "pnd_beta"},
                              {"beta", 0.97},
                              {"turbulence", "none"},
+                             {"collision", "none"},
+                             {"wall_pressure", "solved"},
+                             {"poisson_moment", "none"},
                              {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
-                            {"gamma", "sound_speed"})},
-        {"time", {{"dt", 0.0014}}}}},
+                            {"gamma", "sound_speed"})}},
+       0.359},
       {"paper-divergence",
        "review section 2, divergence MPS: gradient 18, PPE 28 (gamma 0.01), lambda 30, Laplacian 14, kernel 5, "
-       "dt 0.0014 s, wall_surface collision",
+       "wall_surface collision",
        {{"solver", removing({{"kernel", "lee"},
                              {"gradient", "sanchez_mondragon"},
                              {"pressure", "mixed"},
@@ -75,12 +89,14 @@ const std::vector<Preset>& presets() {
                              {"free_surface", "pnd_beta"},
                              {"beta", 0.97},
                              {"turbulence", "none"},
+                             {"wall_pressure", "solved"},
+                             {"poisson_moment", "none"},
                              {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
-                            {"relaxation", "sound_speed"})},
-        {"time", {{"dt", 0.0014}}}}},
+                            {"relaxation", "sound_speed"})}},
+       0.530},
       {"paper-wc",
        "review section 2, weakly compressible MPS: EOS 29 (gamma 7, c0 12 m/s), gradient 18, Laplacian 21, "
-       "kernel 6, sps_les, dt 0.0004 s, wall_surface collision",
+       "kernel 6, sps_les, wall_surface collision",
        {{"solver", removing({{"kernel", "shakibaeinia"},
                              {"gradient", "sanchez_mondragon"},
                              {"pressure", "eos"},
@@ -91,9 +107,10 @@ const std::vector<Preset>& presets() {
                              {"free_surface", "pnd_beta"},
                              {"beta", 0.97},
                              {"turbulence", "sps_les"},
+                             {"wall_pressure", "solved"},
                              {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
-                            {"linear_solver", "relaxation", "compressibility", "gamma"})},
-        {"time", {{"dt", 0.0004}}}}},
+                            {"linear_solver", "relaxation", "compressibility", "gamma", "poisson_moment"})}},
+       0.336},
   };
   return all;
 }

@@ -164,6 +164,8 @@ struct OutputSpec {
 
 struct CaseSpec {
   std::string name;
+  std::string preset;                   // "" when the case's own solver choices are run
+  double preset_stable_courant = 0.0;   // the preset's largest stable C (io/presets.hpp); 0: none
   int dimension = 2;
   double l0 = 0.01;
   PhysicsSpec physics;

@@ -55,6 +55,11 @@ std::vector<std::string> time_step_warnings(const CaseSpec& spec, const Particle
     say("time.dt: Courant number about ", courant, " (u_max ~ sqrt(2 g H) = ", speed, " m/s) is above ",
         kCourantWarning, "; dt <= ", courant_time_step(kCourantWarning, l0, speed), " s keeps it");
   }
+  if (spec.preset_stable_courant > 0.0 && courant > spec.preset_stable_courant) {
+    say("time.dt: Courant number about ", courant, " is above preset ", spec.preset, "'s largest stable ",
+        spec.preset_stable_courant, " (docs/stability.md, coarse dam break); dt <= ",
+        courant_time_step(spec.preset_stable_courant, l0, speed), " s keeps it");
+  }
   const int d = spec.dimension;
   const double nu = spec.physics.viscosity;
   if (nu * dt > laplacian.lambda / (2.0 * d)) {

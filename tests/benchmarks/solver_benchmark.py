@@ -47,7 +47,7 @@ parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="an override passed on to every run (mps run --set), e.g. the linear solver")
 args = parser.parse_args()
 
-# The presets' dt (0.0014 s) belongs to l0 = 0.012 m; dt scales with l0 so that the Courant number stays.
+# The review's dt of these presets (0.0014 s) belongs to l0 = 0.012 m; dt scales with l0 so that the Courant number stays.
 DT_PER_L0 = 0.0014 / 0.012
 PHASES = ["neighbours", "explicit_terms", "pressure_assembly", "pressure_solve", "correction", "collision"]
 

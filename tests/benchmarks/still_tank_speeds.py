@@ -34,8 +34,9 @@ SETTINGS = {
               "--set", "solver.lambda=corrected", "--set", "solver.radii.number_density=3.1", "--set",
               "solver.radii.gradient=3.1", "--set", "solver.radii.laplacian=3.1", "--set", "time.dt=0.0014"],
 }
-for preset in ["paper-original", "paper-divergence", "paper-wc"]:
-    SETTINGS[preset] = ["--preset", preset]
+# A preset leaves dt to the case: each runs at the review's (the dt these runs always had).
+for preset, dt in [("paper-original", 0.0014), ("paper-divergence", 0.0014), ("paper-wc", 0.0004)]:
+    SETTINGS[preset] = ["--preset", preset, "--set", f"time.dt={dt}"]
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--mps", default="build/bin/mps")

@@ -41,7 +41,7 @@ if not os.access(args.mps, os.X_OK):
     print(f"thread_waits: --mps: {args.mps} is not an executable (build first: scripts/build.sh)", file=sys.stderr)
     sys.exit(2)
 
-DT_PER_L0 = 0.0014 / 0.012  # the presets' dt at l0 0.012 m, scaled with l0 (solver_benchmark.py)
+DT_PER_L0 = 0.0014 / 0.012  # the review's dt of the Poisson presets at l0 0.012 m, scaled with l0 (solver_benchmark.py)
 CASE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "dam_break_2d", "case.json")
 
 

@@ -45,7 +45,7 @@ for folder in (HERE, os.path.join(ROOT, "cases"), os.path.join(ROOT, "cases", "d
                os.path.join(ROOT, "tests", "integration")):
     sys.path.insert(0, folder)
 import dam_break_metrics as metrics  # noqa: E402
-import study  # noqa: E402  (cases/dam_break_2d/study.py: probe_series, surge_front, preset_dt)
+import study  # noqa: E402  (cases/dam_break_2d/study.py: probe_series, surge_front, REVIEW_DT)
 from run_case import probe_history, time_average  # noqa: E402
 from stability_limits import FORMULATIONS  # noqa: E402
 
@@ -96,10 +96,10 @@ def parse_arguments():
 
 
 def reference_courant(mps, name):
-    """The Courant number of the preset's own dt at l0 = 0.012 m (of the case's dt without a preset)."""
+    """The Courant number of the review's dt of the preset at l0 = 0.012 m (of the case's dt without a preset)."""
     preset = FORMULATIONS[name][0]
     if preset:
-        return study.preset_dt(mps, preset) * U / study.PAPER_L0
+        return study.REVIEW_DT[preset] * U / study.PAPER_L0
     with open(CASES["dam_break"][0]) as f:
         spec = json.load(f)
     return spec["time"]["dt"] * U / spec["l0"]

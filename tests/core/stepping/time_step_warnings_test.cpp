@@ -1,6 +1,9 @@
 // A case whose dt breaks the Courant, viscous or acoustic bound (EQUATIONS.md D) is warned about
-// before it runs, one line per bound naming time.dt; a dt inside all three gives no warning.
+// before it runs, one line per bound naming time.dt; a dt inside all three gives no warning. A preset
+// keeps the case's dt and warns above its own measured limit.
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "io/case_reader.hpp"
 #include "stepping/simulation.hpp"
@@ -54,6 +57,32 @@ TEST(TimeStepWarnings, AcousticBoundIsWarnedAboutForTheEquationOfState) {
 
 TEST(TimeStepWarnings, ImplicitPressureHasNoAcousticBound) {
   EXPECT_FALSE(mentions(warnings_of(column_case(0.004)), "acoustic"));
+}
+
+// The column case run with a preset, through the case file and --preset as `mps run` reads it.
+mps::CaseSpec with_preset(double dt, const std::string& preset) {
+  const std::string path = ::testing::TempDir() + "/time_step_warnings_" + preset + ".json";
+  std::ofstream(path) << column_case(dt).dump();
+  mps::CaseRequest request;
+  request.path = path;
+  request.preset = preset;
+  return mps::read_case(request);
+}
+
+TEST(TimeStepWarnings, APresetKeepsTheCasesDt) {
+  for (const char* preset : {"paper-original", "paper-divergence", "paper-wc"}) {
+    EXPECT_EQ(with_preset(0.0021, preset).time.dt, 0.0021) << preset;
+  }
+}
+
+// paper-divergence's largest stable C is 0.530 (docs/stability.md): the column's C = 3.13 dt / 0.05 is
+// 0.50 at dt = 8 ms (above the generic 0.3 only) and 0.63 at 10 ms (above both).
+TEST(TimeStepWarnings, APresetWarnsAboveItsMeasuredStabilityLimit) {
+  const auto preset_line = [](double dt) {
+    return mentions(mps::Simulation(with_preset(dt, "paper-divergence")).warnings(), "preset paper-divergence");
+  };
+  EXPECT_FALSE(preset_line(0.008));
+  EXPECT_TRUE(preset_line(0.010));
 }
 
 }  // namespace
