@@ -5,6 +5,8 @@ Every moment of the killed run's folder is valid: probes.csv has whole rows, par
 parses and names frames that exist.
 
 usage: python3 resume_after_kill_check.py MPS CASE WORKDIR [SEED]
+The kill points are drawn from SEED, else from $MPS_TEST_SEED, else from the clock; the seed is printed
+first, so that a failure can be run again with the same kill points.
 """
 import os
 import random
@@ -22,7 +24,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from run_case import Checks, read_frame  # noqa: E402
 
 mps, case, work = sys.argv[1:4]
-rng = random.Random(int(sys.argv[4]) if len(sys.argv) > 4 else time.time_ns())
+seed = int(sys.argv[4] if len(sys.argv) > 4 else os.environ.get("MPS_TEST_SEED", time.time_ns()))
+print(f"seed {seed} (rerun with: MPS_TEST_SEED={seed}, or SEED as the 4th argument)", flush=True)
+rng = random.Random(seed)
 # Bit for bit needs one thread count; one keeps the test fast on a loaded machine (MPS_TEST_THREADS).
 environment = dict(os.environ, OMP_NUM_THREADS=os.environ.get("MPS_TEST_THREADS", "1"))
 checks = Checks()

@@ -1,6 +1,11 @@
 // The 3D hydrostatic tank of cases/hydrostatic_3d, its tank drawn as an STL
-// (an open-top cup) instead of a box: the floor probe must read rho g H.
+// (an open-top cup) instead of a box: the floor probe must read rho g (H - y) at the height y of
+// the wall particle it reads (l0/2 below the floor: rho g H alone would be 4.2 % low), within 4 %: the
+// box tank of cases/hydrostatic_3d reads -3.6 % of it (its wall particle only 0.4 % above rho g H), the
+// solver's 3D floor error at H/l0 = 12 (tests/integration/CMakeLists.txt), which 2 % would fail on.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "build_scene.hpp"
 #include "io/case_reader.hpp"
@@ -11,7 +16,18 @@ namespace {
 
 using mps::Vec3;
 
-TEST(HydrostaticFromStl, FloorProbeReadsRhoGHWithinFivePercent) {
+// The height of the wall particle nearest to the point: the one a probe there reads.
+double probed_wall_height(const mps::Particles& particles, const Vec3& point) {
+  double nearest = std::numeric_limits<double>::infinity(), height = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.type[i] != mps::ParticleType::wall) continue;
+    const double distance = (particles.position[i] - point).norm();
+    if (distance < nearest) nearest = distance, height = particles.position[i].z();
+  }
+  return height;
+}
+
+TEST(HydrostaticFromStl, FloorProbeReadsRhoGHAtItsWallParticleWithinFourPercent) {
   mps::CaseRequest request;
   request.path = MPS_CASES_DIR "/hydrostatic_3d/case.json";
   mps::CaseSpec spec = mps::read_case(request);
@@ -44,10 +60,10 @@ TEST(HydrostaticFromStl, FloorProbeReadsRhoGHWithinFivePercent) {
     ++samples;
   });
   const auto& fluid = spec.fluid_boxes[0];
-  const double height = fluid.max.z() - fluid.min.z();
-  const double expected = spec.physics.density * -spec.physics.gravity.z() * height;
+  const double below_surface = fluid.max.z() - probed_wall_height(sim.particles(), spec.probes[0].position);
+  const double expected = spec.physics.density * -spec.physics.gravity.z() * below_surface;
   ASSERT_GT(samples, 0);
-  EXPECT_NEAR(sum / samples, expected, 0.05 * expected);
+  EXPECT_NEAR(sum / samples, expected, 0.04 * expected);
   EXPECT_EQ(sim.particles().count(mps::ParticleType::lost), 0u);
 }
 

@@ -2,16 +2,23 @@
 set_property(DIRECTORY PROPERTY LABELS integration)  # every test here: ctest -L integration
 set(MPS_CASES "${PROJECT_SOURCE_DIR}/cases")
 
+# The floor probe against rho g (H - y) at the wall particle it reads, l0/2 below the floor (rho g H alone
+# is 1.7 % low in 2D, 4.2 % in 3D). Measured: 2D -0.06 % (1 % asserted); 3D -3.6 %: the 3D wall particle
+# reads only 0.4 % above rho g H, not the 4.2 % of its depth, so 2 % would fail on the solver's 3D floor
+# error at H/l0 = 12, not on the probe: 4 % asserted (the old 5 % against rho g H held any reading from
+# -4.6 % to +0.8 % of this reference).
 add_test(NAME integration.hydrostatic_2d_bottom_pressure
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
-          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d 0.03)
+          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d 0.01)
 add_test(NAME integration.hydrostatic_3d_bottom_pressure
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
-          ${MPS_CASES}/hydrostatic_3d/case.json ${MPS_TEST_OUTPUT}/hydrostatic_3d 0.05)
+          ${MPS_CASES}/hydrostatic_3d/case.json ${MPS_TEST_OUTPUT}/hydrostatic_3d 0.04)
 # Issue 4: the dam break's wall probes (0.12 and 0.16 m up a side wall, 9 mm face) and the same probe on
 # the floor, in still water 0.36 m deep, against rho g (h - y) of the settled surface h (the column stands
 # ~7 mm above its 0.36 m). Measured (l0 0.012 m, dt 1 ms), head read minus h - y: floor +2.1 mm (sensor
 # +1.6), P -1.1 (-1.8), P012 -1.6 (-3.5); l0 0.024 m (dt 2 ms): +2.5 to +11.3 mm. The side wall reads as the floor.
+# Its floor probe is `bottom`: against the weight of the water, rho g (H - y), it reads +2.4 % (the head of the
+# settled column, which stands ~7 mm high), so 3 %.
 add_test(NAME integration.hydrostatic_2d_side_wall_probes
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
           ${MPS_CASES}/hydrostatic_side_wall/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_side_wall 0.03)
@@ -62,7 +69,7 @@ set_tests_properties(integration.hydrostatic_2d_pressure_divergence
 # Eq. 26 (pnd_highorder) with the smooth kernel 6 at 3.1 l0 (the radii of paper-wc): with kernel 3
 # at 2.1 l0 the unrelaxed Dn/Dt source stops the tank at t = 1.6 s (dt 1 ms) or reads +3.75 % (dt
 # 0.5 ms); core/pressure/poisson_source_highorder.hpp says why. Measured +1.02 %, +0.76 %, +0.41 % at dt 1,
-# 0.8, 0.5 ms.
+# 0.8, 0.5 ms against rho g H; against rho g (H - y) at the probe's wall particle, as checked now, -0.64 % at 1 ms.
 add_test(NAME integration.hydrostatic_2d_pressure_pnd_highorder
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
           ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_pnd_highorder 0.03
@@ -128,7 +135,8 @@ add_test(NAME integration.extremes_dt_just_under_and_over_the_limit
 # field's first moment on the Poisson equation's right-hand side (poisson_moment; without it the bulk's
 # disorder makes the solved pressure push it further: the tank stops at 4.2 s with gamma 0). gamma, the
 # number-density term, keeps the volume but feeds a motion of its own: measured 0 -> floor -2.5 %, still;
-# 0.001 -> floor -0.14 %, fastest 0.0011 m/s (0.05 % of sqrt(gH)); 0.003 stops at 13.4 s; 0.01 at 5.8 s
+# 0.001 -> floor -0.14 % (-1.78 % against rho g (H - y) at the probe's wall
+# particle, as checked now), fastest 0.0011 m/s (0.05 % of sqrt(gH)); 0.003 stops at 13.4 s; 0.01 at 5.8 s
 # (tests/benchmarks/still_tank_speeds.py with these settings and --set solver.gamma=G). ~40 s.
 add_test(NAME integration.extremes_still_tank_20_s
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>

@@ -4,10 +4,11 @@
          touches the pool it falls freely (its mean vertical velocity is -g t within 2 %, i.e. its
          momentum is M g t); the run completes, no particle is lost or goes
          through a wall, the fluid particle count is conserved, and the fluid's energy (kinetic +
-         potential) never rises above its initial value by more than 1 %;
+         potential above the fluid's lowest state) never rises above its initial value by more than 1 %
+         of that initial value;
 - film:  a thin film running up a wall (extreme_cases/film_run_up.json): it completes, no particle is
          lost or goes through a wall, the film runs up the wall (to at least half its head u^2/2g), and
-         its energy never rises above its initial value by more than 1 %;
+         its energy (the same measure) never rises by more than 1 % of its initial value;
 - dt_limit: the coarse dam break of tests/benchmarks/stability_limits.py at the dt just under and
          just over the limit its bisection found: under, the run completes and is stable by the
          bisection's criteria; over, mps exits 1 with summary.json's status naming the cause and the
@@ -32,13 +33,29 @@ import stability_limits  # noqa: E402
 
 mps, work, mode = sys.argv[1:4]
 checks = Checks()
-ENERGY_GROWTH = 0.01  # the step may only dissipate; 1 % for the frames' rounding and the explicit gravity
+# The step may only dissipate. The energy is datum-free: kinetic plus the potential above the fluid's
+# lowest state (its particles at rest on the floor's lattice, the bottom rows full), i.e. the energy the
+# scene can still turn into motion; a rise is measured against that initial energy (the drop's fall onto the
+# pool, the film's kinetic energy), so 1 % is 1 % of what the flow has to spend, not of an origin's choice.
+ENERGY_GROWTH = 0.01
 
 
-def energy(points, arrays, rho, l0, g, up):
+def lowest_potential_heights(tank, count, l0, up):
+    """The summed heights of `count` particles in the minimum-potential arrangement in the tank: rows of
+    the floor's lattice (l0/2 + k l0 above the floor), each full before the next."""
+    per_row = 1
+    for a in range(up):
+        per_row *= round((tank["max"][a] - tank["min"][a]) / l0)
+    full, rest = divmod(count, per_row)
+    heights = tank["min"][up] + l0 * (0.5 + np.arange(full))
+    return float(per_row * heights.sum() + rest * (tank["min"][up] + l0 * (0.5 + full)))
+
+
+def energy(points, arrays, rho, l0, g, up, lowest):
+    """Kinetic plus potential energy above the lowest state (`lowest`: its summed heights)."""
     fluid = arrays["type"] == 0
     mass = rho * l0 ** (up + 1)
-    return mass * (0.5 * float((arrays["velocity"][fluid] ** 2).sum()) + g * float(points[fluid, up].sum()))
+    return mass * (0.5 * float((arrays["velocity"][fluid] ** 2).sum()) + g * (float(points[fluid, up].sum()) - lowest))
 
 
 def run_scene(name, *extra):
@@ -57,7 +74,9 @@ def run_scene(name, *extra):
     rho, g = spec["physics"]["density"], abs(spec["physics"]["gravity"][up])
     tank = spec["geometry"]["tanks"][0]
     fluid_count = int((listed[0][2]["type"] == 0).sum())
-    e0 = energy(listed[0][1], listed[0][2], rho, l0, g, up)
+    lowest = lowest_potential_heights(tank, fluid_count, l0, up)
+    e0 = energy(listed[0][1], listed[0][2], rho, l0, g, up, lowest)
+    print(f"initial energy above the lowest state: {e0:.4f} J/m^{2 - up}")
     worst_energy, beyond, counts = 0.0, 0, set()
     for t, points, arrays in listed:
         fluid = arrays["type"] == 0
@@ -67,11 +86,12 @@ def run_scene(name, *extra):
         outside = (x[:, 0] < tank["min"][0] - 0.5 * l0) | (x[:, 0] > tank["max"][0] + 0.5 * l0)
         outside |= x[:, up] < tank["min"][up] - 0.5 * l0
         beyond = max(beyond, int(outside.sum()))
-        worst_energy = max(worst_energy, (energy(points, arrays, rho, l0, g, up) - e0) / abs(e0))
+        worst_energy = max(worst_energy, (energy(points, arrays, rho, l0, g, up, lowest) - e0) / e0)
     checks.expect(beyond == 0, f"no fluid particle through a wall (at most {beyond} in a frame)")
     checks.expect(counts == {fluid_count}, f"fluid particle count conserved ({sorted(counts)})")
     print(f"largest energy rise over the initial energy: {100 * worst_energy:+.3f} %")
-    checks.expect(worst_energy <= ENERGY_GROWTH, f"energy within {100 * ENERGY_GROWTH:.0f} % of the initial one")
+    checks.expect(worst_energy <= ENERGY_GROWTH,
+                  f"energy above the lowest state rises by at most {100 * ENERGY_GROWTH:.0f} % of its initial value")
     return spec, listed
 
 

@@ -1,5 +1,7 @@
-"""Still water in a tank: the floor probe's time-averaged pressure over the last
-0.5 s is rho g H within the given tolerance, no particle leaves the tank and the
+"""Still water in a tank: the floor probe (named `bottom`; a case without one is an error) reads,
+time-averaged over the last 0.5 s, rho g (H - y) within the given tolerance, y the height of the wall
+particle it reads (l0/2 below the floor) and H the water's depth as placed (its weight per floor area:
+what the floor carries however the column settles); no particle leaves the tank and the
 fluid particle count is conserved. Each probe with a wall normal (a side-wall or
 floor probe with a sensor face) reads the hydrostatic pressure of the water above
 its wall particle, rho g (h - y), within one l0 of head, h the settled surface.
@@ -42,14 +44,29 @@ g = abs(gravity[-1]) if gravity else 9.81
 up = spec["dimension"] - 1
 fluid_box = spec["geometry"]["fluid_boxes"][0]
 depth = fluid_box["max"][up] - fluid_box["min"][up]
-expected = rho * g * depth
 averaged_from = spec["time"]["end"] - 0.5
-if any(p["name"] == "bottom" for p in spec["probes"]):
-    times, bottom = probe_history(out, "bottom")
-    mean = time_average(times, bottom, averaged_from)
-    error = (mean - expected) / expected
-    print(f"bottom pressure, mean over the last 0.5 s: {mean:.1f} Pa; rho g H = {expected:.1f} Pa; error {100 * error:+.2f}%")
-    checks.expect(abs(error) <= tolerance, f"bottom pressure within {100 * tolerance:.0f}% of rho g H")
+first_points, first_arrays = read_frame(frames(out)[0][1])
+walls = np.nonzero(first_arrays["type"] == 1)[0]
+
+
+def probed_particle(probe):
+    """The position of the wall particle the probe reads: its nearest (the walls do not move)."""
+    distances = ((first_points[walls, :spec["dimension"]] - probe["position"]) ** 2).sum(axis=1)
+    return first_points[walls[np.argmin(distances)], :spec["dimension"]]
+
+
+bottom_probes = [p for p in spec["probes"] if p["name"] == "bottom"]
+checks.expect(len(bottom_probes) == 1, "the case has a floor probe named 'bottom'")
+if not bottom_probes:
+    checks.finish()
+height = probed_particle(bottom_probes[0])[up]
+expected = rho * g * (fluid_box["max"][up] - height)
+times, bottom = probe_history(out, "bottom")
+mean = time_average(times, bottom, averaged_from)
+error = (mean - expected) / expected
+print(f"bottom pressure, mean over the last 0.5 s: {mean:.1f} Pa; rho g (H - y) at its wall particle "
+      f"(y = {height:+.4f} m) = {expected:.1f} Pa; error {100 * error:+.2f}%")
+checks.expect(abs(error) <= tolerance, f"bottom pressure within {100 * tolerance:g}% of rho g (H - y)")
 
 
 def settled_surface(out, l0, since):
@@ -74,14 +91,11 @@ wall_probes = [p for p in spec["probes"] if "normal" in p]
 if wall_probes:
     l0 = spec["l0"]
     surface = settled_surface(out, l0, averaged_from)
-    first_points, first_arrays = read_frame(frames(out)[0][1])
-    walls = np.nonzero(first_arrays["type"] == 1)[0]
     for probe in wall_probes:
-        nearest = walls[np.argmin(((first_points[walls, :spec["dimension"]] - probe["position"]) ** 2).sum(axis=1))]
         # The probe reads its nearest wall particle; the sensor face, centred on the probe point and
         # across the normal, the particles it covers, each with its share of the face: on average the
         # particle's height moved along the face to the point's.
-        particle = first_points[nearest, :spec["dimension"]]
+        particle = probed_particle(probe)
         normal = np.array(probe["normal"], dtype=float) / np.linalg.norm(probe["normal"])
         along = np.array(probe["position"]) - particle
         along -= along.dot(normal) * normal

@@ -1,10 +1,11 @@
 // The viscous Laplacians (eqs. 14, 20, 21) on a lattice: the raw lattice values of the
-// EQUATIONS.md tables, the calibrated operators within 2% on quadratic fields in 2D and 3D,
-// and a table of their error on a randomly perturbed lattice.
+// EQUATIONS.md tables, the calibrated operators exact to round-off on quadratic fields in 2D and 3D,
+// and on a randomly perturbed lattice an error that falls as the radius grows (with its table).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -70,13 +71,19 @@ std::vector<double> relative_errors(const Form& form, int d, double re, double j
 
 class LaplacianForms : public ::testing::TestWithParam<int> {};
 
-TEST_P(LaplacianForms, AreWithinTwoPercentOnQuadraticFieldsOfTheLattice) {
+// Exact by construction: each operator is calibrated so that lap(x^2) = 2 on this lattice, the xy term
+// sums to zero by the lattice's mirror symmetry and y^2 equals x^2 by its symmetry under x <-> y. What is
+// left is round-off: sums of about 10^2 (2D) to 10^3 (3D) pair terms, each up to 10^2 times the result
+// (|x| ~ 10 l0 from the centre), i.e. about 1e-13; the bound leaves a factor of 100.
+constexpr double kRoundOff = 1e-11;
+
+TEST_P(LaplacianForms, AreExactToRoundOffOnQuadraticFieldsOfTheLattice) {
   const int d = GetParam();
   for (const Form& form : kForms) {
     for (double re : form.radii) {
       const auto errors = relative_errors(form, d, re, 0.0, 0);
       ASSERT_FALSE(errors.empty());
-      for (double e : errors) EXPECT_LT(e, 0.02) << form.laplacian << " re = " << re;
+      for (double e : errors) EXPECT_LT(e, kRoundOff) << form.laplacian << " re = " << re;
     }
   }
 }
@@ -106,20 +113,26 @@ TEST(LaplacianForms, RawLatticeValuesMatchTheEquationSheet) {
   }
 }
 
-TEST(LaplacianForms, PrintTheirErrorOnAPerturbedLattice) {
-  // Particles moved by a uniform random +-0.1 l0 per coordinate; calibration stays that of the
-  // initial lattice, as in a run. Mean and largest relative error of lap u over the interior.
+// Particles moved by a uniform random +-0.1 l0 per coordinate; calibration stays that of the
+// initial lattice, as in a run. None of these pair sums is consistent off the lattice: each pair's
+// displacement adds an error of zero mean, and a wider neighbourhood averages more of them, so the
+// mean error over the interior falls as re grows, for every form in 2D and 3D (measured, seed 17:
+// 2D standard 55 -> 16 -> 6 %, xu_jin 1050 -> 223 -> 117 %; 3D standard 11 -> 2.4 -> 1.5 %). A form whose
+// scale stopped following re (n0 or lambda of another radius) breaks the order. The table is printed.
+TEST(LaplacianForms, ErrorOnAPerturbedLatticeFallsAsTheRadiusGrows) {
   std::printf("[laplacian on a +-0.1 l0 perturbed lattice] relative error of lap(x^2, xy + y^2)\n");
   std::printf("%-14s %-13s %3s %5s %10s %10s\n", "laplacian", "kernel", "d", "re/l0", "mean", "max");
   for (int d : {2, 3}) {
     for (const Form& form : kForms) {
-      for (double re : form.radii) {
+      double previous_mean = std::numeric_limits<double>::infinity();
+      for (double re : form.radii) {  // in increasing order
         const auto errors = relative_errors(form, d, re, 0.1, 17);
         double mean = 0.0, worst = 0.0;
         for (double e : errors) mean += e / errors.size(), worst = std::max(worst, e);
         std::printf("%-14s %-13s %3d %5.1f %9.1f%% %9.1f%%\n", form.laplacian.c_str(), form.kernel.c_str(), d, re,
                     100 * mean, 100 * worst);
-        EXPECT_TRUE(std::isfinite(worst));
+        EXPECT_LT(mean, previous_mean) << form.laplacian << " " << form.kernel << " " << d << "D re " << re;
+        previous_mean = mean;
       }
     }
   }

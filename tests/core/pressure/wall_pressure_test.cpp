@@ -129,12 +129,14 @@ TEST_P(WallPressureTest, ContinuedIntoThePoissonEquationStillWaterStaysInEquilib
   EXPECT_LT(largest_residual_acceleration(GetParam(), mps::WallPressureHydrostatic(true)), 1e-8);
 }
 
-// Continued for the gradient only, the Poisson equation's own wall rows (flat inside the wall, the
-// source reading the walls at rest) give a fluid pressure that the continuation does not hold: the
-// fluid next to the walls accelerates at a sizeable fraction of g from the first step (measured: 0.32 g
-// in 2D, 0.59 g in 3D).
-TEST_P(WallPressureTest, ContinuedForTheGradientOnlyStillWaterIsNotInEquilibrium) {
-  EXPECT_GT(largest_residual_acceleration(GetParam(), mps::WallPressureHydrostatic(false)), 1e-2);
+// What wall_pressure "hydrostatic" (the continuation for the gradient only) does to still water: the
+// Poisson equation's own wall rows (flat inside the wall, the source reading the walls at rest) give a
+// fluid pressure that the continuation does not hold, and the fluid next to the walls accelerates at a
+// sizeable fraction of g from the first step (measured: 0.32 g in 2D, 0.59 g in 3D; at least 0.1 g
+// asserted). It characterises that choice against hydrostatic_poisson above; a change that made the
+// two equal (or "hydrostatic" fall back to "solved") would show here.
+TEST_P(WallPressureTest, ContinuedForTheGradientOnlyTheFluidByTheWallsAcceleratesAtATenthOfGOrMore) {
+  EXPECT_GT(largest_residual_acceleration(GetParam(), mps::WallPressureHydrostatic(false)), 0.1);
 }
 
 // Off the lattice (fluid moved by up to 0.1 l0), eq. 14 no longer has the hydrostatic field for a
