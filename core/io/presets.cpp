@@ -48,9 +48,12 @@ const std::vector<Preset>& presets() {
   //   too (max Courant 0.81 against 0.65), but the pressure at P moves (mean over 0.8-0.9 s 0.27 against
   //   0.21 rho g H), and with the wall normal taken over its 4 l0 search radius instead of 2.1 l0 it
   //   lost 3 at the floor-wall corner.
-  // - paper-original: collision none. The review's original MPS (section 2; EQUATIONS.md B, where the
-  //   collision step is "optional") has none, and a preset that left it to the case was a different
-  //   model on each case (the dam break's koshizuka, the still tank's none).
+  // - paper-original: collision koshizuka, 0.5 l0, restitution 0.2 (and the same pair parameters for the
+  //   wall_surface of the other two). The PND algorithm the review's original MPS follows (Koshizuka et
+  //   al. 1998, [mps.c]; EQUATIONS.md B, step 3) has this collision step, and without it the validation's
+  //   dam break (l0 0.024 m, dt 2.8 ms) stops at t* 2.5 (Courant 3.25) instead of t* 5.7. A
+  //   preset that left it to the case was a different model on each case (the dam break's koshizuka,
+  //   the still tank's none).
   // - wall_pressure solved for all three, poisson_moment none for the Poisson two: the review's walls
   //   are Poisson unknowns like the fluid (EQUATIONS.md C, "Wall particles") and its Laplacian is eq. 14
   //   as printed; the hydrostatic continuation (Adami et al. 2012) and the moment term are not the review.
@@ -61,7 +64,7 @@ const std::vector<Preset>& presets() {
   //   (time_step_limits.cpp). The review's dt was 1.4 ms (0.4 ms for paper-wc) at l0 = 0.012 m.
   static const std::vector<Preset> all = {
       {"paper-original",
-       "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, no collision",
+       "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, koshizuka collision",
        {{"solver", removing({{"kernel", "koshizuka"},
                              {"gradient", "sanchez_mondragon"},
                              {"pressure", "pnd"},
@@ -70,7 +73,9 @@ const std::vector<Preset>& presets() {
                              {"free_surface", "pnd_beta"},
                              {"beta", 0.97},
                              {"turbulence", "none"},
-                             {"collision", "none"},
+                             {"collision", "koshizuka"},
+                             {"collision_distance", 0.5},
+                             {"restitution", 0.2},
                              {"wall_pressure", "solved"},
                              {"poisson_moment", "none"},
                              {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
@@ -84,6 +89,8 @@ const std::vector<Preset>& presets() {
                              {"pressure", "mixed"},
                              {"gamma", 0.01},
                              {"collision", "wall_surface"},
+                             {"collision_distance", 0.5},
+                             {"restitution", 0.2},
                              {"lambda", "corrected"},
                              {"laplacian", "standard"},
                              {"free_surface", "pnd_beta"},
@@ -102,6 +109,8 @@ const std::vector<Preset>& presets() {
                              {"pressure", "eos"},
                              {"sound_speed", 12.0},
                              {"collision", "wall_surface"},
+                             {"collision_distance", 0.5},
+                             {"restitution", 0.2},
                              {"lambda", "standard"},
                              {"laplacian", "xu_jin"},
                              {"free_surface", "pnd_beta"},
