@@ -52,13 +52,16 @@ std::vector<std::string> time_step_warnings(const CaseSpec& spec, const Particle
   const double speed = estimated_max_speed(particles, spec.physics.gravity);
   const double courant = speed * dt / l0;
   if (courant > kCourantWarning) {
+    // The preset's measured limit lies above the generic one: said on the same line, one line a bound.
+    std::ostringstream preset;
+    preset.precision(3);
+    if (spec.preset_stable_courant > 0.0 && courant > spec.preset_stable_courant) {
+      preset << "; it is above preset " << spec.preset << "'s largest stable " << spec.preset_stable_courant
+             << " too (docs/stability.md, coarse dam break): dt <= "
+             << courant_time_step(spec.preset_stable_courant, l0, speed) << " s";
+    }
     say("time.dt: Courant number about ", courant, " (u_max ~ sqrt(2 g H) = ", speed, " m/s) is above ",
-        kCourantWarning, "; dt <= ", courant_time_step(kCourantWarning, l0, speed), " s keeps it");
-  }
-  if (spec.preset_stable_courant > 0.0 && courant > spec.preset_stable_courant) {
-    say("time.dt: Courant number about ", courant, " is above preset ", spec.preset, "'s largest stable ",
-        spec.preset_stable_courant, " (docs/stability.md, coarse dam break); dt <= ",
-        courant_time_step(spec.preset_stable_courant, l0, speed), " s keeps it");
+        kCourantWarning, "; dt <= ", courant_time_step(kCourantWarning, l0, speed), " s keeps it", preset.str());
   }
   const int d = spec.dimension;
   const double nu = spec.physics.viscosity;

@@ -3,7 +3,8 @@
 //   of a particle falling H: a dam-break front or a splash reaches about that), plus any initial speed;
 // - viscous: nu dt <= lambda / (2 d), the von Neumann bound of the explicit eq. 14;
 // - acoustic (explicit EOS pressure only): dt <= C l0 / c0.
-// A preset's own measured limit (CaseSpec::preset_stable_courant) is checked the same way as the Courant bound.
+// A preset's own measured limit (CaseSpec::preset_stable_courant), above the Courant bound's C, is named on
+// the Courant line when dt breaks it too.
 // Each violated bound gives one line saying the number, the bound and the largest dt that keeps it.
 #pragma once
 #include <string>

@@ -78,11 +78,13 @@ TEST(TimeStepWarnings, APresetKeepsTheCasesDt) {
 // paper-divergence's largest stable C is 0.530 (docs/stability.md): the column's C = 3.13 dt / 0.05 is
 // 0.50 at dt = 8 ms (above the generic 0.3 only) and 0.63 at 10 ms (above both).
 TEST(TimeStepWarnings, APresetWarnsAboveItsMeasuredStabilityLimit) {
-  const auto preset_line = [](double dt) {
-    return mentions(mps::Simulation(with_preset(dt, "paper-divergence")).warnings(), "preset paper-divergence");
+  const auto warnings_with_preset = [](double dt) {
+    return mps::Simulation(with_preset(dt, "paper-divergence")).warnings();
   };
-  EXPECT_FALSE(preset_line(0.008));
-  EXPECT_TRUE(preset_line(0.010));
+  EXPECT_FALSE(mentions(warnings_with_preset(0.008), "preset paper-divergence"));
+  const auto lines = warnings_with_preset(0.010);
+  ASSERT_EQ(lines.size(), 1u);  // one line a bound: the preset's limit is said on the Courant line
+  EXPECT_TRUE(mentions(lines, "preset paper-divergence")) << lines[0];
 }
 
 }  // namespace
