@@ -76,7 +76,7 @@ def run_scene(name, *extra):
     fluid_count = int((listed[0][2]["type"] == 0).sum())
     lowest = lowest_potential_heights(tank, fluid_count, l0, up)
     e0 = energy(listed[0][1], listed[0][2], rho, l0, g, up, lowest)
-    print(f"initial energy above the lowest state: {e0:.4f} J/m^{2 - up}")
+    print(f"initial energy above the lowest state: {e0:.4f} {'J/m' if up == 1 else 'J'}")
     worst_energy, beyond, counts = 0.0, 0, set()
     for t, points, arrays in listed:
         fluid = arrays["type"] == 0

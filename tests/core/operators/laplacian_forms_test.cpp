@@ -74,7 +74,8 @@ class LaplacianForms : public ::testing::TestWithParam<int> {};
 // Exact by construction: each operator is calibrated so that lap(x^2) = 2 on this lattice, the xy term
 // sums to zero by the lattice's mirror symmetry and y^2 equals x^2 by its symmetry under x <-> y. What is
 // left is round-off: sums of about 10^2 (2D) to 10^3 (3D) pair terms, each up to 10^2 times the result
-// (|x| ~ 10 l0 from the centre), i.e. about 1e-13; the bound leaves a factor of 100.
+// (|x| ~ 10 l0 from the centre). Measured at most 6e-13 (xu_jin, 2D, 2.1 l0), most below 1e-13; the
+// largest calibration error the 2 % bound let through would be 1e10 times this one.
 constexpr double kRoundOff = 1e-11;
 
 TEST_P(LaplacianForms, AreExactToRoundOffOnQuadraticFieldsOfTheLattice) {
