@@ -49,16 +49,18 @@ add_test(NAME integration.hydrostatic_2d_pressure_mixed_paper_divergence_setting
           --set solver.pressure=mixed --set solver.kernel=lee --set solver.gradient=sanchez_mondragon
           --set solver.lambda=corrected --set solver.radii.number_density=3.1 --set solver.radii.gradient=3.1
           --set solver.radii.laplacian=3.1 --set time.dt=0.0014)
-# A preset leaves dt to the case: case_small.json's 1.4 ms is the review's, paper-wc's 0.4 ms is set here
-# (both unscaled at l0 0.024 m, as these runs always were).
-set(review_dt_paper-original 0.0014)
-set(review_dt_paper-divergence 0.0014)
-set(review_dt_paper-wc 0.0004)
+# A preset leaves dt to the case: the review's dt (1.4 ms for the Poisson presets, 0.4 ms for paper-wc
+# at l0 0.012 m) scaled with l0 to case_small.json's 0.024 m, the same Courant number as the review's
+# runs; at 1.4 ms the collision step of before the whole-step test held paper-original to t* 7.5 too,
+# at 2.8 ms it stopped at t* 5.8.
+set(review_dt_paper-original 0.0028)
+set(review_dt_paper-divergence 0.0028)
+set(review_dt_paper-wc 0.0008)
 foreach(preset paper-original paper-divergence paper-wc)
   add_test(NAME integration.dam_break_small_preset_${preset}
     COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/preset_dam_break_check.py $<TARGET_FILE:mps>
             ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/dam_break_small_${preset} ${preset}
-            --set time.dt=${review_dt_${preset}})
+            --set time.dt=${review_dt_${preset}} --set time.end=1.855 --set time.output_interval=0.01)
   set_tests_properties(integration.dam_break_small_preset_${preset} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
