@@ -114,7 +114,8 @@ TEST_F(CaseFile, APresetSetsTheSolver) {
   const mps::CaseSpec spec = mps::read_case({path_, "paper-original", {}});
   EXPECT_EQ(spec.solver.gradient, "sanchez_mondragon");
   EXPECT_EQ(spec.solver.lambda, "corrected");
-  EXPECT_DOUBLE_EQ(spec.time.dt, 0.0014);
+  EXPECT_EQ(spec.solver.collision, "koshizuka");  // every category the preset depends on
+  EXPECT_DOUBLE_EQ(spec.time.dt, mps::read_case({path_, "", {}}).time.dt);  // the case's dt stays
   EXPECT_THROW(mps::read_case({path_, "paper-nothing", {}}), mps::InputError);
 }
 
