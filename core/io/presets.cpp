@@ -12,6 +12,19 @@ nlohmann::json removing(nlohmann::json solver, const std::vector<const char*>& u
   return solver;
 }
 
+// What the review's three simulations share: the gradient of eq. 18, the free surface of eq. 31, the
+// pair parameters of the collision step and the walls as Poisson unknowns; `own` adds the rest.
+nlohmann::json review_solver(const nlohmann::json& own, const std::vector<const char*>& unused) {
+  nlohmann::json solver = {{"gradient", "sanchez_mondragon"},
+                           {"free_surface", "pnd_beta"},
+                           {"beta", 0.97},
+                           {"collision_distance", 0.5},
+                           {"restitution", 0.2},
+                           {"wall_pressure", "solved"}};
+  solver.update(own);
+  return removing(solver, unused);
+}
+
 }  // namespace
 
 const std::vector<Preset>& presets() {
@@ -65,60 +78,42 @@ const std::vector<Preset>& presets() {
   static const std::vector<Preset> all = {
       {"paper-original",
        "review section 2, original MPS: gradient 18, PPE 25, lambda 30, Laplacian 14, kernel 3, koshizuka collision",
-       {{"solver", removing({{"kernel", "koshizuka"},
-                             {"gradient", "sanchez_mondragon"},
-                             {"pressure", "pnd"},
-                             {"lambda", "corrected"},
-                             {"laplacian", "standard"},
-                             {"free_surface", "pnd_beta"},
-                             {"beta", 0.97},
-                             {"turbulence", "none"},
-                             {"collision", "koshizuka"},
-                             {"collision_distance", 0.5},
-                             {"restitution", 0.2},
-                             {"wall_pressure", "solved"},
-                             {"poisson_moment", "none"},
-                             {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
-                            {"gamma", "sound_speed"})}},
+       {{"solver", review_solver({{"kernel", "koshizuka"},
+                                  {"pressure", "pnd"},
+                                  {"lambda", "corrected"},
+                                  {"laplacian", "standard"},
+                                  {"turbulence", "none"},
+                                  {"collision", "koshizuka"},
+                                  {"poisson_moment", "none"},
+                                  {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
+                                 {"gamma", "sound_speed"})}},
        0.359},
       {"paper-divergence",
        "review section 2, divergence MPS: gradient 18, PPE 28 (gamma 0.01), lambda 30, Laplacian 14, kernel 5, "
        "wall_surface collision",
-       {{"solver", removing({{"kernel", "lee"},
-                             {"gradient", "sanchez_mondragon"},
-                             {"pressure", "mixed"},
-                             {"gamma", 0.01},
-                             {"collision", "wall_surface"},
-                             {"collision_distance", 0.5},
-                             {"restitution", 0.2},
-                             {"lambda", "corrected"},
-                             {"laplacian", "standard"},
-                             {"free_surface", "pnd_beta"},
-                             {"beta", 0.97},
-                             {"turbulence", "none"},
-                             {"wall_pressure", "solved"},
-                             {"poisson_moment", "none"},
-                             {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
-                            {"relaxation", "sound_speed"})}},
+       {{"solver", review_solver({{"kernel", "lee"},
+                                  {"pressure", "mixed"},
+                                  {"gamma", 0.01},
+                                  {"collision", "wall_surface"},
+                                  {"lambda", "corrected"},
+                                  {"laplacian", "standard"},
+                                  {"turbulence", "none"},
+                                  {"poisson_moment", "none"},
+                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                 {"relaxation", "sound_speed"})}},
        0.530},
       {"paper-wc",
        "review section 2, weakly compressible MPS: EOS 29 (gamma 7, c0 12 m/s), gradient 18, Laplacian 21, "
        "kernel 6, sps_les, wall_surface collision",
-       {{"solver", removing({{"kernel", "shakibaeinia"},
-                             {"gradient", "sanchez_mondragon"},
-                             {"pressure", "eos"},
-                             {"sound_speed", 12.0},
-                             {"collision", "wall_surface"},
-                             {"collision_distance", 0.5},
-                             {"restitution", 0.2},
-                             {"lambda", "standard"},
-                             {"laplacian", "xu_jin"},
-                             {"free_surface", "pnd_beta"},
-                             {"beta", 0.97},
-                             {"turbulence", "sps_les"},
-                             {"wall_pressure", "solved"},
-                             {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
-                            {"linear_solver", "relaxation", "compressibility", "gamma", "poisson_moment"})}},
+       {{"solver", review_solver({{"kernel", "shakibaeinia"},
+                                  {"pressure", "eos"},
+                                  {"sound_speed", 12.0},
+                                  {"collision", "wall_surface"},
+                                  {"lambda", "standard"},
+                                  {"laplacian", "xu_jin"},
+                                  {"turbulence", "sps_les"},
+                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                 {"linear_solver", "relaxation", "compressibility", "gamma", "poisson_moment"})}},
        0.336},
   };
   return all;
