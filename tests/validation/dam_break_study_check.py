@@ -1,17 +1,15 @@
-"""The dam-break study (cases/dam_break_2d/study.py) at l0 = 0.024 m, checked against the issue-4
-bounds widened by half (the coarse study; the l0 = 0.012 m one is the README's main job).
+"""The dam-break study (cases/dam_break_2d/study.py) at l0 = 0.024 m against the converged 2D solution
+(issue 26: the mean of TrixiParticles' WCSPH and EDAC at H/400, at the wall sensors S6, S30, S60, S160).
 
 paper-original and paper-divergence, each:
-- the dam break runs past the plateau window (t* 5.3) and the surge-front case completes;
-- surge front: RMS relative error against Koshizuka & Oka (1996) over T in [0.5, 3.1] <= 1.5 x 15 %;
-- at 0.12 m on the right wall (P012, where PySPH's Buchner example reads P1: y = 0.2 H) against
-  Buchner's P1: |arrival error| <= 1.5 x 0.3 in t*, |plateau error| <= 1.5 x 25 %;
-- at 0.16 m (P) the experiment's curve is not the reference: converged 2D solvers read it late
-  and low there (docs/validation.md, "What the experiment's curve is at 0.16 m": the
-  incompressible delta-SPH of De Courcy et al. 2024 at H/400 arrives at t* 2.85 with a plateau
-  of 0.356 p*, TrixiParticles' WCSPH and EDAC at H/400 at 2.82 with 0.350 and 0.354), so P is
-  held to that converged solution with the same widened bounds: |arrival - 2.85| <= 0.45,
-  |plateau / 0.356 - 1| <= 37.5 %.
+- the run is at l0 0.024 (the bounds are for it) and the dam break completes to t* 7.5 (a run that stops
+  before that, or blows up, has failed the comparison); the surge-front case completes;
+- every sensor's metrics against the converged reference are printed (arrival, first peak, plateau, RMS,
+  noise), with the front against the H/400 runs' front and the experiments' (Buchner P012/P, Koshizuka &
+  Oka) beside;
+- the accuracy bounds are those of BOUNDS below, one entry per quantity: None means "printed, not yet
+  checked". They are to be set from the convergence table (study.py's convergence.md at l0 0.024, 0.012,
+  0.006), not by widening until the test passes.
 paper-wc is run and printed (the review's finding is judged on the issue, not asserted).
 
 usage: pvpython dam_break_study_check.py MPS OUT [--study-done]
@@ -28,52 +26,91 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 STUDY = os.path.join(HERE, "..", "..", "cases", "dam_break_2d")
 sys.path.insert(0, STUDY)
 sys.path.insert(0, os.path.join(HERE, "..", "integration"))
+import dam_break_metrics as metrics  # noqa: E402
 import study  # noqa: E402
 from run_case import Checks  # noqa: E402
 
-WIDENING = 1.5
-ARRIVAL_TSTAR, PLATEAU_RELATIVE, FRONT_RMS = 0.3 * WIDENING, 0.25 * WIDENING, 0.15 * WIDENING
-PLATEAU_WINDOW_END = 5.3
-CONVERGED_AT_016 = {"arrival_tstar": 2.85, "plateau_pstar": 0.356}  # De Courcy et al. 2024, H/400
 L0 = 0.024  # the spacing these bounds are for
+CHECKED = ("paper-original", "paper-divergence")
+# The accuracy bounds at l0 0.024 against the converged reference, per preset and sensor. None: printed,
+# not checked. Set them from the convergence table (justify each from it); every key is read below.
+#   arrival_tstar:  |arrival - reference arrival| in t*
+#   plateau:        |plateau / reference plateau - 1| (a fraction: 0.10 is 10 %)
+#   rms_pstar:      RMS of the moving average against the reference's over t* 2.0-7.0, in p*
+#   noise_pstar:    noise index (RMS of raw minus moving average over t* 3.5-5.5), in p*
+#   front:          RMS relative error of the dam-break front against the H/400 runs' front (a fraction)
+BOUNDS = {
+    preset: {
+        "sensors": {sensor: {"arrival_tstar": None, "plateau": None, "rms_pstar": None, "noise_pstar": None}
+                    for sensor in metrics.SENSORS},
+        "front": None,
+    }
+    for preset in CHECKED
+}
 
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("mps")
-parser.add_argument("out")
-parser.add_argument("--study-done", action="store_true", help="check the study already in OUT")
-a = parser.parse_args()
-if not a.study_done:
-    sys.argv = ["study.py", "--mps", a.mps, "--out", a.out, "--l0", str(L0), "--no-render"]
-    study.main()
-with open(os.path.join(a.out, "validation.json")) as f:
-    results = json.load(f)
 
-checks = Checks()
-for preset in ("paper-original", "paper-divergence"):
-    r = results[preset]
-    checks.expect(math.isclose(r["l0"], L0), f"{preset}: run at l0 {r['l0']} (the bounds are for {L0})")
-    checks.expect(r["simulated_tstar"] > PLATEAU_WINDOW_END,
-                  f"{preset}: dam break past t* {PLATEAU_WINDOW_END} ({r['simulated_tstar']:.2f}, {r['status']})")
-    checks.expect(r["surge_status"] == "completed", f"{preset}: surge front completed ({r['surge_status']})")
-    checks.expect(r["front_rms_relative_error"] <= FRONT_RMS,
-                  f"{preset}: front RMS {100 * r['front_rms_relative_error']:.1f} % <= {100 * FRONT_RMS:.1f} %")
-    low = r["P012"]
-    checks.expect(abs(low["arrival_error_tstar"]) <= ARRIVAL_TSTAR,
-                  f"{preset}: P012 arrival error {low['arrival_error_tstar']:+.2f} within +-{ARRIVAL_TSTAR:.2f}")
-    checks.expect(abs(low["plateau_relative_error"]) <= PLATEAU_RELATIVE,
-                  f"{preset}: P012 plateau error {100 * low['plateau_relative_error']:+.0f} % within "
-                  f"+-{100 * PLATEAU_RELATIVE:.1f} %")
-    p = r["P"]
-    arrival = p["arrival_tstar"] - CONVERGED_AT_016["arrival_tstar"]
-    plateau = p["plateau_mean_pstar"] / CONVERGED_AT_016["plateau_pstar"] - 1.0
-    checks.expect(abs(arrival) <= ARRIVAL_TSTAR,
-                  f"{preset}: P arrival {p['arrival_tstar']:.2f} vs converged 2D {CONVERGED_AT_016['arrival_tstar']} "
-                  f"({arrival:+.2f}; vs experiment {p['arrival_error_tstar']:+.2f})")
-    checks.expect(abs(plateau) <= PLATEAU_RELATIVE,
-                  f"{preset}: P plateau {p['plateau_mean_pstar']:.3f} vs converged 2D {CONVERGED_AT_016['plateau_pstar']} "
-                  f"({100 * plateau:+.0f} %; vs experiment {100 * p['plateau_relative_error']:+.0f} %)")
-wc = results["paper-wc"]
-print(f"paper-wc (reported): {wc['status']}; P arrival {wc['P']['arrival_error_tstar']:+.2f}, plateau "
-      f"{100 * wc['P']['plateau_relative_error']:+.0f} %; P012 {wc['P012']['arrival_error_tstar']:+.2f}, "
-      f"{100 * wc['P012']['plateau_relative_error']:+.0f} %; front RMS {100 * wc['front_rms_relative_error']:.1f} %")
-checks.finish()
+def within(checks, bound, value, what):
+    """Checks |value| <= bound where a bound is set; prints the value either way."""
+    if bound is None:
+        print(f"  {what}: {value:+.3f} (no bound yet)")
+    else:
+        checks.expect(math.isfinite(value) and abs(value) <= bound, f"{what}: {value:+.3f} within +-{bound}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mps")
+    parser.add_argument("out")
+    parser.add_argument("--study-done", action="store_true", help="check the study already in OUT")
+    a = parser.parse_args()
+    if not a.study_done:
+        sys.argv = ["study.py", "--mps", a.mps, "--out", a.out, "--l0", str(L0), "--no-render"]
+        study.main()
+    with open(os.path.join(a.out, "validation.json")) as f:
+        results = json.load(f)
+
+    checks = Checks()
+    key = study.l0_key(L0)
+    for preset in CHECKED + ("paper-wc",):
+        runs = results["runs"].get(preset, {})
+        checked = preset in CHECKED
+        if key not in runs:
+            if checked:
+                checks.expect(False, f"{preset}: the study has a run at l0 {key} ({sorted(runs)})")
+            continue
+        r = runs[key]
+        print(f"{preset} at l0 {key}{'' if checked else ' (reported)'}: {r['status']}, t* {r['simulated_tstar']:.2f}, "
+              f"{r['wall_time_s']:.0f} s")
+        for sensor, m in r["sensors"].items():
+            print(f"  {sensor}: arrival {m['arrival_tstar']:.2f} ({m['arrival_error_tstar']:+.2f} vs "
+                  f"{m['reference_arrival_tstar']:.2f}), peak {m['peak_pstar']:.2f} at {m['peak_tstar']:.2f} "
+                  f"({m['reference_peak_pstar']:.2f}), plateau {m['plateau_pstar']:.3f} "
+                  f"({100 * m['plateau_relative_error']:+.1f} % vs {m['reference_plateau_pstar']:.3f}), "
+                  f"RMS {m['rms_pstar']:.3f}, noise {m['noise_index_pstar']:.3f}")
+        front = r["front"]
+        print(f"  front vs H/400: RMS {100 * front['front_converged_rms_relative_error']:.2f} % "
+              f"(mean {100 * front['front_converged_mean_relative_error']:+.2f} %, {front['front_frames_compared']} frames); "
+              f"surge front vs Koshizuka & Oka {100 * r['front_rms_relative_error']:.1f} %")
+        print(f"  beside (experiment, Buchner P1): P012 arrival {r['P012']['arrival_error_tstar']:+.2f}, plateau "
+              f"{100 * r['P012']['plateau_relative_error']:+.0f} %; P arrival {r['P']['arrival_error_tstar']:+.2f}, "
+              f"plateau {100 * r['P']['plateau_relative_error']:+.0f} %")
+        if not checked:
+            continue
+        checks.expect(math.isclose(r["l0"], L0), f"{preset}: run at l0 {r['l0']} (the bounds are for {L0})")
+        checks.expect(r["simulated_tstar"] >= metrics.COMPLETE_TSTAR - 1e-6 and r["status"] == "completed",
+                      f"{preset}: dam break completes to t* {metrics.COMPLETE_TSTAR} "
+                      f"({r['simulated_tstar']:.2f}, {r['status']})")
+        checks.expect(r["surge_status"] == "completed", f"{preset}: surge front completed ({r['surge_status']})")
+        for sensor, m in r["sensors"].items():
+            b = BOUNDS[preset]["sensors"][sensor]
+            within(checks, b["arrival_tstar"], m["arrival_error_tstar"], f"{preset} {sensor} arrival error (t*)")
+            within(checks, b["plateau"], m["plateau_relative_error"], f"{preset} {sensor} plateau error")
+            within(checks, b["rms_pstar"], m["rms_pstar"], f"{preset} {sensor} RMS (p*)")
+            within(checks, b["noise_pstar"], m["noise_index_pstar"], f"{preset} {sensor} noise index (p*)")
+        within(checks, BOUNDS[preset]["front"], front["front_converged_rms_relative_error"],
+               f"{preset} front RMS vs H/400")
+    checks.finish()
+
+
+if __name__ == "__main__":
+    main()
