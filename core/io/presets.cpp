@@ -115,6 +115,30 @@ const std::vector<Preset>& presets() {
                                   {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
                                  {"linear_solver", "relaxation", "compressibility", "gamma", "poisson_moment"})}},
        0.336},
+      // Beyond the review (issue 26): the catalogue's most accurate combination for violent flows found on
+      // the MARIN dam break against the converged 2D solution (docs/validation.md, "The accurate preset"),
+      // then checked unchanged on the still tank, the surge front and the 3D dam break. The PND algorithm
+      // of paper-original (eq. 25 at r*, the pair collision replaced by the wall surface) with: kernel 5
+      // at 3.1 l0 for every operator (kernel 3 at 2.1 l0 gives the pressure noise that eq. 18's partner
+      // term turns into a still-tank floor 12-18 % high, growing as l0 falls); the gradient of eq. 16
+      // (eq. 18's partner term pushes each particle away from its least-pressure neighbour, so a still
+      // tank reads high by a share that grows as l0 falls: +0.4, +0.8, +1.7 % at H/15, H/30, H/60 with
+      // this kernel, against -0.9, +0.1, +0.3 % for eq. 16); the higher-order Laplacian of eq. 20,
+      // calibrated on the lattice. Its C is the largest the checks ran: C 0.40 at l0 0.024, 0.012, 0.006.
+      {"accurate",
+       "beyond the review: PPE 25 at r*, gradient 16, Laplacian 20 (lattice-calibrated), kernel 5 at 3.1 l0, "
+       "lambda 30, wall_surface collision",
+       {{"solver", review_solver({{"kernel", "lee"},
+                                  {"pressure", "pnd"},
+                                  {"gradient", "pmin"},
+                                  {"lambda", "corrected"},
+                                  {"laplacian", "khayyer_gotoh"},
+                                  {"turbulence", "none"},
+                                  {"collision", "wall_surface"},
+                                  {"poisson_moment", "none"},
+                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                 {"gamma", "sound_speed"})}},
+       0.40},
   };
   return all;
 }

@@ -49,6 +49,16 @@ add_test(NAME integration.hydrostatic_2d_pressure_mixed_paper_divergence_setting
           --set solver.pressure=mixed --set solver.kernel=lee --set solver.gradient=sanchez_mondragon
           --set solver.lambda=corrected --set solver.radii.number_density=3.1 --set solver.radii.gradient=3.1
           --set solver.radii.laplacian=3.1 --set time.dt=0.0014)
+# The accurate preset in still water (its gradient, eq. 16, chosen so: docs/validation.md). With kernel 5 at
+# 3.1 l0 the first wall layer (l0/2 below the floor) reads the floor's rho g H, as the 3D walls do: -1.6 %
+# of the hydrostatic value at its own height here, so the bound is half a cell of head, l0/2 / (H + l0/2)
+# = 1.7 % at l0 0.02 m (the probe reads rho g H within 0.1 % at 0.02 m, -0.9 % at 0.04, +0.3 % at 0.01).
+add_test(NAME integration.hydrostatic_2d_preset_accurate
+  COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_accurate 0.017
+          --preset accurate --set time.dt=0.002)
+set_tests_properties(integration.hydrostatic_2d_preset_accurate PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1")
 # A preset leaves dt to the case: the review's dt (1.4 ms for the Poisson presets, 0.4 ms for paper-wc
 # at l0 0.012 m) scaled with l0 to case_small.json's 0.024 m, the same Courant number as the review's
 # runs; at 1.4 ms the collision step of before the whole-step test held paper-original to t* 7.5 too,
@@ -56,7 +66,8 @@ add_test(NAME integration.hydrostatic_2d_pressure_mixed_paper_divergence_setting
 set(review_dt_paper-original 0.0028)
 set(review_dt_paper-divergence 0.0028)
 set(review_dt_paper-wc 0.0008)
-foreach(preset paper-original paper-divergence paper-wc)
+set(review_dt_accurate 0.0028)  # not the review's: paper-original's dt for the same PND algorithm
+foreach(preset paper-original paper-divergence paper-wc accurate)
   add_test(NAME integration.dam_break_small_preset_${preset}
     COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/preset_dam_break_check.py $<TARGET_FILE:mps>
             ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/dam_break_small_${preset} ${preset}
