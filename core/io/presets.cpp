@@ -124,13 +124,17 @@ const std::vector<Preset>& presets() {
       // (eq. 18's partner term pushes each particle away from its least-pressure neighbour, so a still
       // tank reads high by a share that grows as l0 falls: +0.4, +0.8, +1.7 % at H/15, H/30, H/60 with
       // this kernel, against -0.9, +0.1, +0.3 % for eq. 16); the higher-order Laplacian of eq. 20,
-      // calibrated on the lattice. Its C is the largest the checks ran: C 0.40 at l0 0.024, 0.012, 0.006.
+      // calibrated on the lattice; the free surface of Lee et al. 2011 (neighbour_count): with eq. 31 at
+      // 3.1 l0 the particles under the surface flicker in and out of p = 0, which is most of the sensors'
+      // noise (0.08 p* at l0 0.012 against 0.03-0.04 with it, the plateau unchanged within 1 point). Its
+      // C is the largest the checks ran: C 0.40 at l0 0.024, 0.012, 0.006.
       {"accurate",
        "beyond the review: PPE 25 at r*, gradient 16, Laplacian 20 (lattice-calibrated), kernel 5 at 3.1 l0, "
-       "lambda 30, wall_surface collision",
+       "lambda 30, Lee et al. 2011 free surface, wall_surface collision",
        {{"solver", review_solver({{"kernel", "lee"},
                                   {"pressure", "pnd"},
                                   {"gradient", "pmin"},
+                                  {"free_surface", "neighbour_count"},
                                   {"lambda", "corrected"},
                                   {"laplacian", "khayyer_gotoh"},
                                   {"turbulence", "none"},

@@ -52,7 +52,7 @@ add_test(NAME integration.hydrostatic_2d_pressure_mixed_paper_divergence_setting
 # The accurate preset in still water (its gradient, eq. 16, chosen so: docs/validation.md). With kernel 5 at
 # 3.1 l0 the first wall layer (l0/2 below the floor) reads the floor's rho g H, as the 3D walls do: -1.6 %
 # of the hydrostatic value at its own height here, so the bound is half a cell of head, l0/2 / (H + l0/2)
-# = 1.7 % at l0 0.02 m (the probe reads rho g H within 0.1 % at 0.02 m, -0.9 % at 0.04, +0.3 % at 0.01).
+# = 1.7 % at l0 0.02 m (the probe reads rho g H within 0.1 % at 0.02 m, -0.8 % at 0.04, +0.4 % at 0.01).
 add_test(NAME integration.hydrostatic_2d_preset_accurate
   COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_check.py $<TARGET_FILE:mps>
           ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/hydrostatic_2d_accurate 0.017
