@@ -51,8 +51,9 @@ L_SURGE = 0.146                        # Koshizuka & Oka's column width
 PAPER_L0 = 0.012                       # the spacing of the review's dt
 # The review's time step of each simulation at PAPER_L0 (section 2): a preset leaves dt to the case,
 # so the study sets it, scaled with l0 (the same Courant number at every l0).
-REVIEW_DT = {"paper-original": 0.0014, "paper-divergence": 0.0014, "paper-wc": 0.0004,
-             "accurate": 0.0014}  # accurate: not the review's; its PND algorithm at paper-original's dt
+# accurate is not the review's: its dt is half of paper-original's (C 0.2), where its time-step error is
+# small (docs/tradeoff.md: at l0 0.012 m C 0.4 reads the 160 mm sensor 19 % low, C 0.2 7 %).
+REVIEW_DT = {"paper-original": 0.0014, "paper-divergence": 0.0014, "paper-wc": 0.0004, "accurate": 0.0007}
 SNAPSHOT_TSTAR = [0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5]
 FRAME_INTERVAL_S = 0.02                # dam-break frames: about 28 before the front meets the right wall
 EXPERIMENT_COLUMNS = ("P", "P_sensor", "P012", "P012_sensor")  # against Buchner's P1 (issue 4), shown beside

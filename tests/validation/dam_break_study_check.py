@@ -34,8 +34,9 @@ CHECKED = ("paper-original", "accurate")
 # printed, not checked. Each is the preset's own error at this l0 in the convergence table
 # (docs/validation.md, "Convergence in l0"), whose errors fall with l0, plus the scatter of the same run
 # with dt changed by 1e-7 (the chaos of the impact: "Reading the numbers"), rounded up:
-#   accurate:       plateau -10 / -12 / -12 / -20 % (scatter 2 points), arrival +0.16 / +0.12 / +0.09 t*
-#                   (scatter 0.00): plateau 15 % at 6-60 mm and 25 % at 160 mm, arrival 0.25 t*;
+#   accurate (at its C 0.2): plateau -1..-7 / -7..-10 / -6..-10 / -14..-20 % over three runs (its own, dt
+#                   x (1 + 1e-7), the trade-off grid's), arrival +0.13 / +0.11 / +0.07 t*: plateau 15 % at
+#                   6-60 mm and 25 % at 160 mm, arrival 0.25 t*;
 #   paper-original: plateau -7 / -10 / -13 / -1 % (scatter up to 11 points: 160 mm moved to +10 %),
 #                   arrival +0.16 / +0.19 / +0.17 t* (scatter 0.2 at 160 mm): plateau 20 %, arrival 0.3 t*.
 # The arrival at 160 mm is a one-particle jet's (issue 26): printed, not checked. The front against the
