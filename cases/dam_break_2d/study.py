@@ -19,11 +19,13 @@ Runs go to OUT/runs/ (OUT/runs/l0_<l0>/ when several l0 are run). Rendering need
 before impact is read from them): about 1.2 MB a frame at l0 0.006, 110 MB a run.
 
 usage: pvpython study.py --mps build/bin/mps --out results/dam_break_2d [--l0 0.024,0.012 --l0 0.006]
-                         [--presets a,b] [--dt-factor F] [--set KEY=VALUE ...]
+                         [--presets a,b] [--dt-factor F] [--set KEY=VALUE ...] [--reuse]
 --l0 (repeatable, or a comma list; default 0.012): the dam-break spacings, dt scaled with l0 (same Courant number).
 --dt-factor multiplies each preset's dt (REVIEW_DT scaled with l0) in both runs (a time-step study at the same l0).
 --set (repeatable) goes to every `mps run` after the study's own settings (l0, dt, end, output
 interval), so a variant row is one command; validation.json records the settings under "set".
+--reuse reads each run folder this study already made with the same mps arguments (recorded in its
+study_command.json) instead of running it again: adding a preset or an l0 to a study runs only what is new.
 """
 import argparse
 import json
@@ -68,6 +70,8 @@ def arguments():
     p.add_argument("--presets", default=",".join(PRESETS))
     p.add_argument("--tstar-end", type=float, default=7.5)
     p.add_argument("--no-render", action="store_true", help="skip the ParaView pictures")
+    p.add_argument("--reuse", action="store_true",
+                   help="read a run folder the study already made with the same mps arguments instead of running it")
     p.add_argument("--dt-factor", type=float, default=1.0, help="times each preset's (review's, l0-scaled) dt, both runs")
     p.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
                    help="a case setting for every run (mps run --set), after the study's own; repeatable")
@@ -99,16 +103,39 @@ def resolution_label(l0):
     return f"H/{H / l0:.0f}"
 
 
-def run(mps, case, out, preset, overrides, settings, label):
-    """One mps run; returns its summary. `settings` (KEY=VALUE) come after the study's overrides, so they win."""
-    command = [mps, "run", case, "--out", out, "--preset", preset]  # its progress line shows
+COMMAND_RECORD = "study_command.json"  # in each run folder: the mps arguments that made it (--reuse)
+
+
+def recorded_run(out, arguments):
+    """The summary of the run already in `out` if the study made it with these mps arguments, else None."""
+    try:
+        with open(os.path.join(out, COMMAND_RECORD)) as f:
+            if json.load(f) != arguments:
+                return None
+        with open(os.path.join(out, "summary.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def run(mps, case, out, preset, overrides, settings, label, reuse=False):
+    """One mps run; returns its summary. `settings` (KEY=VALUE) come after the study's overrides, so they win.
+    With `reuse`, a run folder that this study made with the same arguments (case, preset, settings; the mps
+    binary is not compared) is read instead of run again."""
+    command = [mps, "run", os.path.abspath(case), "--out", out, "--preset", preset]  # its progress line shows
     for setting in [f"{key}={value}" for key, value in overrides.items()] + settings:
         command += ["--set", setting]
+    summary = recorded_run(out, command[1:]) if reuse else None
+    if summary is not None:
+        print(f"[study] {label}: reusing {out} ({summary['status']})", flush=True)
+        return summary
     print(f"[study] {label}: {' '.join(command)}", flush=True)
     start = time.time()
     done = subprocess.run(command)
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
+    with open(os.path.join(out, COMMAND_RECORD), "w") as f:
+        json.dump(command[1:], f)
     print(f"[study] {label}: {summary['status']} in {time.time() - start:.0f} s", flush=True)
     if done.returncode == 2:
         sys.exit(f"study: {label}: the case was refused")
@@ -178,10 +205,11 @@ def run_preset(a, preset, l0, runs_dir):
     dam_out = os.path.join(runs_dir, f"dam_break_{preset}")
     s = run(a.mps, os.path.join(HERE, "case.json"), dam_out, preset,
             {"l0": l0, "time.dt": dt, "time.end": end, "time.output_interval": FRAME_INTERVAL_S}, a.settings,
-            f"dam break {preset} l0 {l0:g}")
+            f"dam break {preset} l0 {l0:g}", a.reuse)
     surge_out = os.path.join(runs_dir, f"surge_front_{preset}")
     surge = run(a.mps, os.path.join(HERE, "..", "surge_front_2d", "case.json"), surge_out, preset,
-                {"l0": surge_l0, "time.dt": dt * surge_l0 / l0}, a.settings, f"surge front {preset} l0 {l0:g}")
+                {"l0": surge_l0, "time.dt": dt * surge_l0 / l0}, a.settings, f"surge front {preset} l0 {l0:g}",
+                a.reuse)
     entry = {"status": s["status"], "simulated_tstar": s["simulated_time_s"] * math.sqrt(G / H),
              "l0": s["l0"], "dt": s["dt"], "wall_time_s": s["wall_time_s"],
              "particle_steps_per_second": s["particle_steps_per_second"], "max_courant": s["max_courant"],
