@@ -15,18 +15,23 @@ namespace {
 // threads can be balanced to a few per cent, few enough that the room each region keeps (64 pairs)
 // stays small.
 constexpr std::size_t kBlocksPerThread = 32;
+constexpr std::size_t kUnsorted = static_cast<std::size_t>(-1);
 }  // namespace
 
 void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, double radius,
-                                int dimension) {
+                                int dimension, double skin) {
   dimension_ = dimension;
   radius_ = radius;
+  skin_ = std::max(0.0, skin);
   origin_ = domain_min;
+  verlet_radius_ = radius_ + skin_;
   for (int a = 0; a < 3; ++a) {
     const double extent = domain_max[a] - domain_min[a];
     cells_[a] = (a < dimension) ? std::max(1L, static_cast<long>(std::ceil(extent / radius))) : 1L;
   }
   cell_start_.assign(static_cast<std::size_t>(cells_[0] * cells_[1] * cells_[2] + 1), 0);
+  verlet_valid_ = false;
+  searches_ = builds_ = 0;
 }
 
 void NeighbourSearch::cache_weights(const Kernel& kernel, const std::vector<double>& radii) {
@@ -54,29 +59,57 @@ long NeighbourSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
-// Visits the candidates with r^2 below the radius squared, in cell order, which within a cell is index
-// order: the pair list has the order of the two-pass search it replaced, so sums over it repeat.
+// visit(j, r^2, near) for the candidates in cell order, which within a cell is index order: the order of
+// order_key_ (the cell search at radius gave the pairs in it); near: r^2 below (radius + skin)^2 and
+// j not i, a coin toss to the branch predictor, left to visit to use without a branch. The cells of side
+// radius are scanned as far as radius + skin reaches: in each row of cells (along x), the run of
+// cells that the circle (sphere) of radius + skin around x_i meets, found with a margin far above
+// rounding (the exact test is the candidate's r^2).
 template <typename Visit>
 void NeighbourSearch::for_each_candidate(std::size_t i, const Vec3& xi, Visit visit) const {
   const long home = particle_cell_[i];
   const long cx = home % cells_[0];
   const long cy = (home / cells_[0]) % cells_[1];
   const long cz = home / (cells_[0] * cells_[1]);
-  const long dz_reach = dimension_ == 3 ? 1 : 0;
-  const double r2max = radius_ * radius_;
-  const long x_first = std::max(0L, cx - 1);
-  const long x_last = std::min(cells_[0] - 1, cx + 1);
+  const long reach = std::max(1L, static_cast<long>(std::ceil(verlet_radius_ / radius_ - 1e-12)));
+  const long dz_reach = dimension_ == 3 ? reach : 0;
+  const double r2max = verlet_radius_ * verlet_radius_;
+  const double margin = 1e-9 * radius_;
+  // How far x_i lies from the near side of row or layer c + d of cells along axis a (0 within it).
+  const auto gap = [&](int a, long c, long d) {
+    if (d == 0) return 0.0;
+    const double side = origin_[a] + static_cast<double>(d > 0 ? c + d : c + d + 1) * radius_;
+    return std::max(0.0, std::abs(side - xi[a]) - margin);
+  };
   for (long dz = -dz_reach; dz <= dz_reach; ++dz) {
     const long z = cz + dz;
     if (z < 0 || z >= cells_[2]) continue;
-    for (long dy = -1; dy <= 1; ++dy) {
+    const double gz = gap(2, cz, dz);
+    for (long dy = -reach; dy <= reach; ++dy) {
       const long y = cy + dy;
       if (y < 0 || y >= cells_[1]) continue;
-      // The (up to) three cells of a row follow each other in the cell order: one run of candidates.
+      const double gy = gap(1, cy, dy);
+      const double rest = r2max - gy * gy - gz * gz;
+      if (rest <= 0.0) continue;
+      const double half = std::sqrt(rest) + margin;
+      const long x_first = std::max({0L, cx - reach, static_cast<long>(std::floor((xi[0] - half - origin_[0]) / radius_))});
+      const long x_last =
+          std::min({cells_[0] - 1, cx + reach, static_cast<long>(std::floor((xi[0] + half - origin_[0]) / radius_))});
+      if (x_first > x_last) continue;
+      // The cells of a row follow each other in the cell order: one run of candidates.
       const long row = (z * cells_[1] + y) * cells_[0];
-      for (long k = cell_start_[row + x_first]; k < cell_start_[row + x_last + 1]; ++k) {
-        const double r2 = (cell_position_[k] - xi).squaredNorm();
-        if (r2 < r2max && static_cast<std::size_t>(cell_particles_[k]) != i) visit(cell_particles_[k], r2);
+      const long run_first = cell_start_[row + x_first], run_last = cell_start_[row + x_last + 1];
+      if (dimension_ == 2) {
+        for (long k = run_first; k < run_last; ++k) {
+          const double dx = cell_position_[k][0] - xi[0], dy = cell_position_[k][1] - xi[1];
+          const double r2 = dx * dx + dy * dy;  // as squaredNorm() sums it: + 0^2 changes no bit
+          visit(cell_particles_[k], r2, (r2 < r2max) & (static_cast<std::size_t>(cell_particles_[k]) != i));
+        }
+      } else {
+        for (long k = run_first; k < run_last; ++k) {
+          const double r2 = (cell_position_[k] - xi).squaredNorm();
+          visit(cell_particles_[k], r2, (r2 < r2max) & (static_cast<std::size_t>(cell_particles_[k]) != i));
+        }
       }
     }
   }
@@ -141,53 +174,58 @@ void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std
 
 // The weights of the pairs from `first` on at these distances, for each cached radius: one kernel
 // call per particle and radius.
-void NeighbourSearch::store_weights(std::size_t first, const std::vector<double>& distance) {
+void NeighbourSearch::store_weights(std::size_t first, const double* distance, std::size_t count) {
   for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
-    kernel_->weights(distance.data(), distance.size(), weight_radius_[s], weight_[s].data() + first);
+    kernel_->weights(distance, count, weight_radius_[s], weight_[s].data() + first);
   }
 }
 
+// Several blocks per thread, for threads that take them as they finish (fill).
+void NeighbourSearch::Regions::prepare(std::size_t n) {
+  begin.resize(n);
+  end.resize(n);
+  const std::size_t blocks = kBlocksPerThread * static_cast<std::size_t>(omp_get_max_threads());
+  if (used.size() != blocks) {
+    used.assign(blocks, 0);
+    region.assign(blocks + 1, 0);
+  }
+}
+
+void NeighbourSearch::Regions::size(const std::vector<std::size_t>& needed) {
+  // 5 % room: neighbour counts drift slowly, so a region rarely has to grow.
+  for (std::size_t t = 0; t < needed.size(); ++t) region[t + 1] = region[t] + needed[t] + needed[t] / 20 + 64;
+}
+
 // Blocks of particles, one per region: contiguous, so that each block's pairs stay in index order.
-// Shared among the threads as the particle loops are (loop_schedule.hpp): in contiguous runs of
-// blocks where those are static, each run moved toward equal time from build to build
-// (particle_shares.hpp: the pairs lie denser in some parts of the particle order than in others), so
-// that most of a particle's pairs are written by the thread that reads them; else taken one by one
-// as threads finish. Which thread fills a block does not change its pairs.
-bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
-  const long n = static_cast<long>(position.size());
-  const long blocks = static_cast<long>(used_.size());
+// row(i, k, limit, scratch) writes particle i's pairs from k on while below limit and returns k past
+// the last of them (written or not). Shared among the threads as the particle loops are
+// (loop_schedule.hpp): in contiguous runs of blocks where those are static, each run moved toward
+// equal time from fill to fill (particle_shares.hpp: the pairs lie denser in some parts of the
+// particle order than in others), so that most of a particle's pairs are written by the thread that
+// reads them; else taken one by one as threads finish. Which thread fills a block does not change
+// its pairs. False where some region was too small (list.used then says what each needs).
+template <typename Row>
+bool NeighbourSearch::fill(Regions& list, long n, Row row) {
+  const long blocks = static_cast<long>(list.used.size());
   const bool in_runs = loops_share_statically();
-  if (in_runs) block_shares_.rebalance(blocks, omp_get_max_threads());
+  if (in_runs) list.shares.rebalance(blocks, omp_get_max_threads());
   bool fits = true;
 #pragma omp parallel reduction(&& : fits)
   {
-    std::vector<double> distance;  // of particle i's pairs
+    RowScratch scratch;
     const auto fill_block = [&](long t) {
-      const std::size_t limit = region_[t + 1];
-      std::size_t k = region_[t];
+      const std::size_t limit = list.region[t + 1];
+      std::size_t k = list.region[t];
       for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
-        begin_[i] = k;
-        distance.clear();
-        if (particle_cell_[i] >= 0) {
-          for_each_candidate(i, position[i], [&](int j, double r2) {
-            // The operators' own test r < re: at re = radius() every listed pair passes it (within()).
-            const double r = std::sqrt(r2);
-            if (r >= radius_) return;
-            if (k < limit) {
-              index_[k] = j;
-              distance.push_back(r);
-            }
-            ++k;
-          });
-        }
-        end_[i] = k;
-        if (k <= limit) store_weights(begin_[i], distance);
+        list.begin[i] = k;
+        k = row(i, k, limit, scratch);
+        list.end[i] = k;
       }
-      used_[t] = k - region_[t];
+      list.used[t] = k - list.region[t];
       fits = fits && k <= limit;
     };
     if (in_runs) {
-      block_shares_.run_own_range(blocks, [&](long first, long last) {
+      list.shares.run_own_range(blocks, [&](long first, long last) {
         for (long b = first; b < last; ++b) fill_block(b);
       });
     } else {
@@ -198,37 +236,231 @@ bool NeighbourSearch::fill_regions(const std::vector<Vec3>& position) {
   return fits;
 }
 
-void NeighbourSearch::size_regions(const std::vector<std::size_t>& used) {
-  // 5 % room: neighbour counts drift slowly, so a region rarely has to grow (and then without
-  // holding old and new arrays at once: resize_discarding).
-  for (std::size_t t = 0; t < used.size(); ++t) region_[t + 1] = region_[t] + used[t] + used[t] / 20 + 64;
-  // The fill that follows writes every pair: the arrays need not keep their contents.
-  resize_discarding(index_, region_.back());
-  for (auto& w : weight_) resize_discarding(w, region_.back());
+// The list of pairs and its weights at the sizes of pairs_.region: the fill that follows writes
+// every pair, so the arrays need not keep their contents (and grow without holding old and new
+// arrays at once: resize_discarding).
+void NeighbourSearch::size_pairs() {
+  pairs_.size(pairs_.used);
+  resize_discarding(index_, pairs_.region.back());
+  for (auto& w : weight_) resize_discarding(w, pairs_.region.back());
+}
+
+// A new Verlet list: the pairs closer than radius + skin at `position`, of the particles not lost,
+// each particle's in the order of order_key_ at these positions (for_each_candidate); and in the
+// same pass the pairs closer than radius (the list build() gives), from the same squared distances
+// the filter would compute (filter_row), so that a build() that searches reads no pair twice.
+// False where some region of either list was too small (their used then says what each needs).
+bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
+  const long n = static_cast<long>(position.size());
+  const long blocks = static_cast<long>(verlet_.used.size());
+  const bool in_runs = loops_share_statically();
+  if (in_runs) verlet_.shares.rebalance(blocks, omp_get_max_threads());
+  const double r2max = radius_ * radius_;
+  bool fits = true;
+#pragma omp parallel reduction(&& : fits)
+  {
+    RowScratch scratch;
+    const auto fill_block = [&](long t) {
+      const std::size_t limit = verlet_.region[t + 1], pair_limit = pairs_.region[t + 1];
+      std::size_t k = verlet_.region[t], pk = pairs_.region[t];
+      for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
+        verlet_.begin[i] = k;
+        pairs_.begin[i] = pk;
+        if (particle_cell_[i] >= 0) {
+          std::size_t near = 0, room = scratch.index.size();
+          for_each_candidate(i, position[i], [&](int j, double r2, bool in_list) {
+            if (k < limit) verlet_index_[k] = j;  // kept where in_list, else written over by the next
+            k += static_cast<std::size_t>(in_list);
+            if (near == room) {
+              room = 2 * room + 64;
+              scratch.index.resize(room);
+              scratch.distance.resize(room);
+            }
+            scratch.index[near] = j;
+            scratch.distance[near] = r2;
+            near += static_cast<std::size_t>(in_list & (r2 < r2max));
+          });
+          const std::size_t kept = finish_row(scratch.index.data(), scratch.distance.data(), near);
+          if (pk + kept <= pair_limit) {
+            std::copy(scratch.index.data(), scratch.index.data() + kept, index_.data() + pk);
+            store_weights(pk, scratch.distance.data(), kept);
+          }
+          pk += kept;
+        }
+        verlet_.end[i] = k;
+        pairs_.end[i] = pk;
+      }
+      verlet_.used[t] = k - verlet_.region[t];
+      pairs_.used[t] = pk - pairs_.region[t];
+      fits = fits && k <= limit && pk <= pair_limit;
+    };
+    if (in_runs) {
+      verlet_.shares.run_own_range(blocks, [&](long first, long last) {
+        for (long b = first; b < last; ++b) fill_block(b);
+      });
+    } else {
+#pragma omp for schedule(dynamic, 1)
+      for (long t = 0; t < blocks; ++t) fill_block(t);
+    }
+  }
+  return fits;
+}
+
+void NeighbourSearch::search(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
+  const long n = static_cast<long>(position.size());
+  bin_particles(position, type);
+  verlet_.prepare(position.size());
+  if (verlet_index_.size() < verlet_.region.back()) {
+    verlet_.size(verlet_.used);
+    resize_discarding(verlet_index_, verlet_.region.back());
+  }
+  if (!search_and_fill(position)) {
+    verlet_.size(verlet_.used);
+    resize_discarding(verlet_index_, verlet_.region.back());
+    size_pairs();
+    search_and_fill(position);
+  }
+  release_binning();
+  search_position_.resize(position.size());
+  const Vec3 nowhere = Vec3::Constant(std::nan(""));
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) search_position_[i] = type[i] == ParticleType::lost ? nowhere : position[i];
+  verlet_valid_ = true;
+  ++searches_;
+}
+
+// Whether the Verlet list holds every pair closer than radius() at `position`: no particle that is
+// not lost has moved half the skin since the search (less a margin far above the rounding of the
+// distances: a pair closer than radius now was closer than radius + skin then), nor was lost then
+// (its search position is NaN). Exact, one pass over the particles.
+bool NeighbourSearch::verlet_holds(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) const {
+  const double half = 0.5 * skin_ - 1e-9 * verlet_radius_;
+  if (!verlet_valid_ || !(half > 0.0) || position.size() != search_position_.size()) return false;
+  const double half2 = half * half;
+  const long n = static_cast<long>(position.size());
+  bool holds = true;
+#pragma omp parallel for schedule(static) reduction(&& : holds)
+  for (long i = 0; i < n; ++i) {
+    if (type[i] != ParticleType::lost) holds = holds && (position[i] - search_position_[i]).squaredNorm() <= half2;
+  }
+  return holds;
+}
+
+// Each particle's key in the order of a cell search with cells of side radius (by cell, then by
+// index within a cell, for_each_candidate of the search the Verlet list replaced): sums over the
+// pairs run in that order whenever the Verlet list was built.
+void NeighbourSearch::order_keys(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
+  const long n = static_cast<long>(position.size());
+  order_key_.resize(position.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) order_key_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]) * n + i;
+}
+
+// Particle i's pairs closer than radius() among its m Verlet pairs v, in the order of v, with the
+// tests of the cell search at radius on the same numbers (r^2 < radius^2, then r < radius): their
+// indices into `out` (scratch.index where null), their distances into scratch.distance; kUnsorted
+// where v is not in order_key_ order. The first test, a coin toss to the branch predictor, without a
+// branch; the square roots of the pairs that pass it in packets (correctly rounded either way).
+std::size_t NeighbourSearch::filter_row(const std::vector<Vec3>& position, long i, const int* v, std::size_t m,
+                                        int* out, RowScratch& scratch) const {
+  if (scratch.index.size() < m) {
+    scratch.index.resize(m);
+    scratch.distance.resize(m);
+  }
+  int* const index = out ? out : scratch.index.data();
+  double* const distance = scratch.distance.data();
+  const long* const key = order_key_.data();
+  const Vec3* const x = position.data();
+  const double r2max = radius_ * radius_;
+  long previous = -1;
+  bool sorted = true;
+  std::size_t near = 0;
+  const auto test = [&](int j, double r2) {
+    const long kj = key[j];
+    sorted &= kj >= previous;
+    previous = kj;
+    index[near] = j;
+    distance[near] = r2;
+    near += static_cast<std::size_t>((kj >= 0) & (r2 < r2max));
+  };
+  if (dimension_ == 2) {
+    // (x_j - x_i).squaredNorm() sums x^2 + y^2, then z^2: + 0 changes no bit.
+    const double xi = x[i][0], yi = x[i][1];
+    for (std::size_t a = 0; a < m; ++a) {
+      const int j = v[a];
+      const double dx = x[j][0] - xi, dy = x[j][1] - yi;
+      test(j, dx * dx + dy * dy);
+    }
+  } else {
+    const Vec3 xi = x[i];
+    for (std::size_t a = 0; a < m; ++a) {
+      const int j = v[a];
+      test(j, (x[j] - xi).squaredNorm());
+    }
+  }
+  if (!sorted) return kUnsorted;
+  return finish_row(index, distance, near);
+}
+
+// The near pairs (index, r^2 in distance, r^2 < radius^2) to those with r < radius, r in distance:
+// the square roots in packets (correctly rounded either way); r^2 just below radius^2 with r
+// rounded up to radius is rare, and dropped as the cell search did. Returns how many are kept.
+std::size_t NeighbourSearch::finish_row(int* index, double* distance, std::size_t near) const {
+  Eigen::Map<Eigen::ArrayXd> r(distance, static_cast<Eigen::Index>(near));
+  r = r.sqrt();
+  std::size_t kept = 0;
+  for (std::size_t a = 0; a < near; ++a) {
+    if (distance[a] >= radius_) continue;
+    index[kept] = index[a];
+    distance[kept++] = distance[a];
+  }
+  return kept;
 }
 
 void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
-  const std::size_t n = position.size();
-  bin_particles(position, type);
-  begin_.resize(n);
-  end_.resize(n);
-  // Several blocks per thread, for threads that take them as they finish (fill_regions).
-  const std::size_t blocks = kBlocksPerThread * static_cast<std::size_t>(omp_get_max_threads());
-  if (used_.size() != blocks) {
-    used_.assign(blocks, 0);
-    region_.assign(blocks + 1, 0);
+  ++builds_;
+  order_keys(position, type);
+  const long n = static_cast<long>(position.size());
+  pairs_.prepare(position.size());
+  if (index_.size() < pairs_.region.back() || (!weight_.empty() && weight_[0].size() < pairs_.region.back())) {
+    size_pairs();
   }
-  if (index_.size() < region_.back() || (!weight_.empty() && weight_[0].size() < region_.back())) {
-    size_regions(used_);
+  if (!verlet_holds(position, type)) {
+    search(position, type);  // and the pairs with it
+    return;
   }
-  if (!fill_regions(position)) {
-    size_regions(used_);
-    fill_regions(position);
+  const auto row = [&](long i, std::size_t k, std::size_t limit, RowScratch& scratch) {
+    if (order_key_[i] < 0) return k;
+    int* const v = verlet_index_.data() + verlet_.begin[i];
+    const std::size_t m = verlet_.end[i] - verlet_.begin[i];
+    // Straight into the region where the whole Verlet row would fit, else by way of scratch.
+    const bool direct = k + m <= limit;
+    int* const out = direct ? index_.data() + k : nullptr;
+    std::size_t kept = filter_row(position, i, v, m, out, scratch);
+    if (kept == kUnsorted) {
+      // A neighbour changed cell since the last build (the search sorted the row): an insertion
+      // sort puts the nearly ordered row right in about one pass.
+      for (std::size_t a = 1; a < m; ++a) {
+        const int j = v[a];
+        std::size_t c = a;
+        for (; c > 0 && order_key_[j] < order_key_[v[c - 1]]; --c) v[c] = v[c - 1];
+        v[c] = j;
+      }
+      kept = filter_row(position, i, v, m, out, scratch);
+    }
+    if (k + kept <= limit) {
+      if (!direct) std::copy(scratch.index.data(), scratch.index.data() + kept, index_.data() + k);
+      store_weights(k, scratch.distance.data(), kept);
+    }
+    return k + kept;
+  };
+  if (!fill(pairs_, n, row)) {
+    size_pairs();
+    fill(pairs_, n, row);
   }
-  release_binning();
 }
 
-// The binning is rebuilt by every build() and read by nothing else: freed here, it is not held
+// The binning is rebuilt by every search and read by nothing else: freed here, it is not held
 // during the pressure solve, where the run's memory peaks (36 B per particle).
 void NeighbourSearch::release_binning() {
   UninitialisedVector<int>().swap(cell_particles_);
@@ -237,24 +469,26 @@ void NeighbourSearch::release_binning() {
   UninitialisedVector<long>().swap(block_slot_);
 }
 
+// Moves nothing in the Verlet list: the moves count toward the next build()'s check (they are in
+// the positions it compares with the search's).
 void NeighbourSearch::refresh(const std::vector<Vec3>& position) {
-  const long n = static_cast<long>(begin_.size());
+  const long n = static_cast<long>(pairs_.begin.size());
 #pragma omp parallel
   {
     std::vector<double> distance;  // of particle i's pairs that stay
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
-      std::size_t kept = begin_[i];  // the pairs still closer than the radius move up, in order
+      std::size_t kept = pairs_.begin[i];  // the pairs still closer than the radius move up, in order
       distance.clear();
-      for (std::size_t k = begin_[i]; k < end_[i]; ++k) {
+      for (std::size_t k = pairs_.begin[i]; k < pairs_.end[i]; ++k) {
         const int j = index_[k];
         const double r = pair_distance(position, i, j);
         if (r >= radius_) continue;
         index_[kept++] = j;
         distance.push_back(r);
       }
-      end_[i] = kept;
-      store_weights(begin_[i], distance);
+      pairs_.end[i] = kept;
+      store_weights(pairs_.begin[i], distance.data(), distance.size());
     }
   }
 }

@@ -10,6 +10,7 @@ endfunction()
 
 mps_core_test(kernels/kernel_lattice_sums_test)
 mps_core_test(kernels/lattice_sums_test)
+mps_core_test(neighbours/verlet_list_test)
 mps_core_test(operators/free_surface_rules_test)
 mps_core_test(operators/gradient_forms_test)
 mps_core_test(operators/laplacian_forms_test)

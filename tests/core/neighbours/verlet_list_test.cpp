@@ -1,0 +1,94 @@
+// The Verlet list (issue 27): the pairs and weights a build() gives from a list kept over several
+// moves are those of a search at each build (skin 0), bit for bit and in the same order, with
+// particles lost on the way, and after invalidate() (a restored checkpoint).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "kernels/kernel_koshizuka.hpp"
+#include "neighbours/neighbour_search.hpp"
+
+namespace {
+
+constexpr double kL0 = 0.01;
+
+// A jittered lattice of side `cells` in a box of twice that, so that particles can leave it.
+mps::Particles cloud(int dimension, int cells, std::mt19937& random) {
+  std::uniform_real_distribution<double> jitter(-0.2 * kL0, 0.2 * kL0);
+  mps::Particles p;
+  p.dimension = dimension;
+  const int nz = dimension == 3 ? cells : 1;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < cells; ++j)
+      for (int i = 0; i < cells; ++i) {
+        const mps::Vec3 x((i + 0.5 * cells) * kL0 + jitter(random), (j + 0.5 * cells) * kL0 + jitter(random),
+                          dimension == 3 ? (k + 0.5 * cells) * kL0 + jitter(random) : 0.0);
+        p.add(x, mps::Vec3::Zero(), (i + j) % 7 == 0 ? mps::ParticleType::wall : mps::ParticleType::fluid);
+      }
+  return p;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_pairs(const mps::NeighbourSearch& kept, const mps::NeighbourSearch& fresh,
+                       const mps::Particles& p, const mps::Kernel& kernel, const std::vector<double>& radii) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(kept.end(i) - kept.begin(i), fresh.end(i) - fresh.begin(i)) << "particle " << i;
+    for (std::size_t a = 0; a < kept.end(i) - kept.begin(i); ++a) {
+      ASSERT_EQ(kept.neighbour(kept.begin(i) + a), fresh.neighbour(fresh.begin(i) + a)) << "particle " << i;
+    }
+  }
+  for (const double re : radii) {
+    const mps::PairWeights wk = kept.weights(kernel, re), wf = fresh.weights(kernel, re);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::size_t a = 0; a < kept.end(i) - kept.begin(i); ++a) {
+        ASSERT_TRUE(same_bits(wk(p.position, i, kept.begin(i) + a), wf(p.position, i, fresh.begin(i) + a)));
+      }
+    }
+  }
+}
+
+void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l0) {
+  std::mt19937 random(27);
+  mps::Particles p = cloud(dimension, cells, random);
+  const mps::KernelKoshizuka kernel;
+  const double re = re_over_l0 * kL0;
+  const std::vector<double> radii{re, 0.75 * re};
+  const mps::Vec3 box = mps::Vec3::Constant(2.0 * cells * kL0);
+  mps::NeighbourSearch kept, fresh;
+  kept.configure(mps::Vec3::Zero(), box, re, dimension, 0.5 * kL0);
+  fresh.configure(mps::Vec3::Zero(), box, re, dimension);
+  kept.cache_weights(kernel, radii);
+  fresh.cache_weights(kernel, radii);
+  std::normal_distribution<double> step(0.0, 0.01 * kL0);
+  for (int move = 0; move < 60; ++move) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type[i] != mps::ParticleType::fluid) continue;
+      for (int a = 0; a < dimension; ++a) p.position[i][a] += step(random);
+      if (i % 97 == static_cast<std::size_t>(move)) p.type[i] = mps::ParticleType::lost;  // some leave
+    }
+    if (move == 1) p.position[3] = mps::Vec3::Constant(1e3);  // far outside, and lost
+    if (move == 1) p.type[3] = mps::ParticleType::lost;
+    if (move == 40) kept.invalidate();
+    kept.build(p.position, p.type);
+    fresh.build(p.position, p.type);
+    expect_same_pairs(kept, fresh, p, kernel, radii);
+    if (move % 3 == 2) {  // a collision step's small move, then the pairs refreshed
+      p.position[5].x() += 0.02 * kL0;
+      kept.refresh(p.position);
+      fresh.refresh(p.position);
+      expect_same_pairs(kept, fresh, p, kernel, radii);
+    }
+  }
+  EXPECT_EQ(fresh.searches(), fresh.builds());
+  EXPECT_GT(kept.searches(), 1);                    // the moves add up to half the skin now and then
+  EXPECT_LT(kept.searches(), kept.builds() / 2);    // but most builds reuse the list
+}
+
+TEST(VerletList, TwoDimensionalMovesKeepThePairsOfASearchAtEachBuild) { moves_keep_the_pairs_of_a_search(2, 20, 2.1); }
+
+TEST(VerletList, ThreeDimensionalMovesKeepThePairsOfASearchAtEachBuild) { moves_keep_the_pairs_of_a_search(3, 8, 3.1); }
+
+}  // namespace
