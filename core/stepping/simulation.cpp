@@ -15,6 +15,13 @@ namespace mps {
 
 namespace {
 
+// The Verlet list's skin in l0: searched anew when a particle has moved half of it. On the 2D dam
+// break (case.json, to 0.3 s, Courant up to 0.23 a step) 0.6 to 1.0 l0 took the least time in
+// the neighbour code (a search about every 2.5 steps at 0.6, every 4 at 1.0); at 0.4 and less it
+// searched so often that it took longer than a search at every build (issue 27). 0.6 keeps the
+// list smallest.
+constexpr double kVerletSkin = 0.6;
+
 OperatorScale scale_for(const Kernel& kernel, double re_over_l0, double l0, int dimension) {
   const LatticeSums sums = lattice_sums(kernel, re_over_l0 * l0, l0, dimension);
   return OperatorScale{re_over_l0 * l0, sums.n0, sums.lambda};
@@ -73,7 +80,9 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
     }
     domain_max_[up] += height;
   }
-  neighbours_.configure(domain_min_, domain_max_, re_max, d);
+  // The pairs of a step's searches (at r^n and r*) and of the next steps come from one Verlet list
+  // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
+  neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
   // Every operator reads w at one of these radii: the search stores it once per pair.
   neighbours_.cache_weights(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
@@ -297,7 +306,8 @@ void Simulation::step(double step_dt) {
   check_finite("velocity", particles_.velocity, "the explicit terms");
   const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
   if (at_predicted) {
-    // r* = r^n + dt u*, then a second search at r* (EQUATIONS.md B, PND-based step 4).
+    // r* = r^n + dt u*, then the pairs at r* (EQUATIONS.md B, PND-based step 4): from the Verlet
+    // list of the step's start unless the move to r* took a particle half the skin from it.
     PhaseTimer::Scope scope(timer_, "neighbours");
     start_position_ = particles_.position;
 #pragma omp parallel for schedule(static)

@@ -50,7 +50,8 @@ struct RunStatistics {
 
 // Everything of a run that the next step reads, for checkpoints (core/io/checkpoint.hpp): a run
 // restored from it repeats the uninterrupted run bit for bit (same build, same thread count).
-// The rest (neighbour lists, lambda, the pressure matrix, scratch) is rebuilt by every step; the
+// The rest (lambda, the pressure matrix, scratch) is rebuilt by every step, and the neighbours' Verlet
+// list by the first step after restore() (the pairs do not depend on when it was built); the
 // pressure is kept because it is the warm start of the next solve.
 struct SimulationState {
   Particles particles;
@@ -95,6 +96,9 @@ class Simulation {
     return spec_.time.adaptive ? stats_.time : static_cast<double>(stats_.steps) * spec_.time.dt;
   }
   long steps() const { return stats_.steps; }
+  // Neighbour searches (Verlet lists built) and requests for the pairs, since this object was built.
+  long neighbour_searches() const { return neighbours_.searches(); }
+  long neighbour_requests() const { return neighbours_.builds(); }
   Vec3 domain_min() const { return domain_min_; }
   Vec3 domain_max() const { return domain_max_; }
 

@@ -43,6 +43,9 @@ void Simulation::restore(const SimulationState& s) {
   particles_ = s.particles;
   stats_ = s.statistics;
   timer_.restore(s.phase_seconds);
+  // The Verlet list is of the positions before: the next step searches anew. Its pairs are those
+  // of the uninterrupted run (neighbour_search.hpp: they do not depend on when the list was built).
+  neighbours_.invalidate();
 }
 
 }  // namespace mps
