@@ -61,6 +61,9 @@ nlohmann::json run_summary(const mps::Simulation& simulation, const std::string&
   s["fluid_particle_steps_per_second"] =
       step_time > 0.0 ? static_cast<double>(fluid) * static_cast<double>(stats.steps) / step_time : 0.0;
   s["max_courant"] = stats.max_courant;
+  // How often the Verlet list was built anew (neighbour_search.hpp), in this process's steps.
+  s["neighbour_searches"] = {{"searches", simulation.neighbour_searches()},
+                             {"requests", simulation.neighbour_requests()}};
   s["solver_iterations"] = {{"mean", stats.mean_solver_iterations()}, {"max", stats.solver_iterations_max}};
   const auto& sc = simulation.scales();
   s["reference"] = {{"n0", sc.number_density.n0},
