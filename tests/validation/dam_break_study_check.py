@@ -35,8 +35,8 @@ CHECKED = ("paper-original", "accurate")
 # (docs/validation.md, "Convergence in l0"), whose errors fall with l0, plus the scatter of the same run
 # with dt changed by 1e-7 (the chaos of the impact: "Reading the numbers"), rounded up:
 #   accurate (at its C 0.2): plateau -1..-7 / -7..-10 / -6..-10 / -14..-20 % over three runs (its own, dt
-#                   x (1 + 1e-7), the trade-off grid's), arrival +0.13 / +0.11 / +0.07 t*: plateau 15 % at
-#                   6-60 mm and 25 % at 160 mm, arrival 0.25 t*;
+#                   x (1 + 1e-7), the trade-off grid's), arrival +0.13 / +0.11 / +0.07 t*: plateau 10 % at
+#                   6 mm, 15 % at 30 and 60 mm, 25 % at 160 mm, arrival 0.25 t*;
 #   paper-original: plateau -7 / -10 / -13 / -1 % (scatter up to 11 points: 160 mm moved to +10 %),
 #                   arrival +0.16 / +0.19 / +0.17 t* (scatter 0.2 at 160 mm): plateau 20 %, arrival 0.3 t*.
 # The arrival at 160 mm is a one-particle jet's (issue 26): printed, not checked. The front against the
@@ -48,14 +48,15 @@ CHECKED = ("paper-original", "accurate")
 #   front:          RMS relative error of the dam-break front against the H/400 runs' front (a fraction)
 
 
-def bounds(arrival, plateau, plateau_160):
-    sensors = {sensor: {"arrival_tstar": arrival, "plateau": plateau, "rms_pstar": None, "noise_pstar": None}
-               for sensor in metrics.SENSORS}
-    sensors["S160"].update(arrival_tstar=None, plateau=plateau_160)
+def bounds(arrival, plateau):
+    """plateau: the bound of each sensor, S6, S30, S60, S160 in order."""
+    sensors = {sensor: {"arrival_tstar": arrival, "plateau": bound, "rms_pstar": None, "noise_pstar": None}
+               for sensor, bound in zip(metrics.SENSORS, plateau)}
+    sensors["S160"]["arrival_tstar"] = None
     return {"sensors": sensors, "front": 0.05}
 
 
-BOUNDS = {"accurate": bounds(0.25, 0.15, 0.25), "paper-original": bounds(0.3, 0.20, 0.20)}
+BOUNDS = {"accurate": bounds(0.25, (0.10, 0.15, 0.15, 0.25)), "paper-original": bounds(0.3, (0.20,) * 4)}
 
 
 def within(checks, bound, value, what):
