@@ -87,7 +87,7 @@ const std::vector<Preset>& presets() {
                                   {"poisson_moment", "none"},
                                   {"radii", {{"number_density", 2.1}, {"gradient", 2.1}, {"laplacian", 4.0}}}},
                                  {"gamma", "sound_speed"})}},
-       0.359},
+       0.604},
       {"paper-divergence",
        "review section 2, divergence MPS: gradient 18, PPE 28 (gamma 0.01), lambda 30, Laplacian 14, kernel 5, "
        "wall_surface collision",
@@ -101,7 +101,7 @@ const std::vector<Preset>& presets() {
                                   {"poisson_moment", "none"},
                                   {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
                                  {"relaxation", "sound_speed"})}},
-       0.530},
+       1.083},
       {"paper-wc",
        "review section 2, weakly compressible MPS: EOS 29 (gamma 7, c0 12 m/s), gradient 18, Laplacian 21, "
        "kernel 6, sps_les, wall_surface collision",
@@ -126,8 +126,8 @@ const std::vector<Preset>& presets() {
       // this kernel, against -0.9, +0.1, +0.3 % for eq. 16); the higher-order Laplacian of eq. 20,
       // calibrated on the lattice; the free surface of Lee et al. 2011 (neighbour_count): with eq. 31 at
       // 3.1 l0 the particles under the surface flicker in and out of p = 0, which is most of the sensors'
-      // noise (0.08 p* at l0 0.012 against 0.03-0.04 with it, the plateau unchanged within 1 point). Its
-      // C is the largest the checks ran: C 0.40 at l0 0.024, 0.012, 0.006.
+      // noise (0.08 p* at l0 0.012 against 0.03-0.04 with it, the plateau unchanged within 1 point).
+      // Stable to C 1.32 (docs/stability.md); accurate to the converged solution at C 0.2 (its study dt).
       {"accurate",
        "beyond the review: PPE 25 at r*, gradient 16, Laplacian 20 (lattice-calibrated), kernel 5 at 3.1 l0, "
        "lambda 30, Lee et al. 2011 free surface, wall_surface collision",
@@ -142,7 +142,7 @@ const std::vector<Preset>& presets() {
                                   {"poisson_moment", "none"},
                                   {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
                                  {"gamma", "sound_speed"})}},
-       0.40},
+       1.317},
   };
   return all;
 }

@@ -41,11 +41,12 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "cases"))
 from run_folder import frames, read_frame  # noqa: E402
 
 CASE = os.path.join(HERE, "..", "..", "cases", "dam_break_2d", "case_small.json")
-# name -> (preset or "", extra --set values): the three presets and catalogue combinations of them.
+# name -> (preset or "", extra --set values): the four presets and catalogue combinations of them.
 FORMULATIONS = {
     "paper-original": ("paper-original", []),
     "paper-divergence": ("paper-divergence", []),
     "paper-wc": ("paper-wc", []),
+    "accurate": ("accurate", []),
     "case-pnd": ("", []),  # case_small.json's own solver: pnd, kernel 3, gradient pmin, collision
     "divergence": ("paper-divergence", ["solver.pressure=divergence"]),
     "pnd_highorder": ("paper-original", ["solver.pressure=pnd_highorder"]),

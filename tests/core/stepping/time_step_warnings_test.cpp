@@ -70,19 +70,19 @@ mps::CaseSpec with_preset(double dt, const std::string& preset) {
 }
 
 TEST(TimeStepWarnings, APresetKeepsTheCasesDt) {
-  for (const char* preset : {"paper-original", "paper-divergence", "paper-wc"}) {
+  for (const char* preset : {"paper-original", "paper-divergence", "paper-wc", "accurate"}) {
     EXPECT_EQ(with_preset(0.0021, preset).time.dt, 0.0021) << preset;
   }
 }
 
-// paper-divergence's largest stable C is 0.530 (docs/stability.md): the column's C = 3.13 dt / 0.05 is
-// 0.50 at dt = 8 ms (above the generic 0.3 only) and 0.63 at 10 ms (above both).
+// paper-divergence's largest stable C is 1.083 (docs/stability.md): the column's C = 3.13 dt / 0.05 is
+// 1.00 at dt = 16 ms (above the generic 0.3 only) and 1.25 at 20 ms (above both).
 TEST(TimeStepWarnings, APresetWarnsAboveItsMeasuredStabilityLimit) {
   const auto warnings_with_preset = [](double dt) {
     return mps::Simulation(with_preset(dt, "paper-divergence")).warnings();
   };
-  EXPECT_FALSE(mentions(warnings_with_preset(0.008), "preset paper-divergence"));
-  const auto lines = warnings_with_preset(0.010);
+  EXPECT_FALSE(mentions(warnings_with_preset(0.016), "preset paper-divergence"));
+  const auto lines = warnings_with_preset(0.020);
   ASSERT_EQ(lines.size(), 1u);  // one line a bound: the preset's limit is said on the Courant line
   EXPECT_TRUE(mentions(lines, "preset paper-divergence")) << lines[0];
 }
