@@ -191,8 +191,9 @@ def arrival_time(tstar, smooth):
     return math.nan
 
 
-def signal_metrics(tstar, pstar):
-    """The issue-26 readings of one wall-pressure history (t*, p*) by itself."""
+def signal_metrics(tstar, pstar, complete_tstar=COMPLETE_TSTAR):
+    """The issue-26 readings of one wall-pressure history (t*, p*) by itself; `complete`: it reaches
+    complete_tstar."""
     smooth = moving_average(tstar, pstar, SMOOTHING_TSTAR)
     arrival = arrival_time(tstar, smooth)
     m = {"arrival_tstar": arrival, "peak_pstar": math.nan, "peak_tstar": math.nan,
@@ -208,7 +209,7 @@ def signal_metrics(tstar, pstar):
     if plateau.any():
         m["plateau_pstar"] = float(smooth[plateau].mean())
         m["noise_index_pstar"] = float(np.sqrt(np.mean((pstar[plateau] - smooth[plateau]) ** 2)))
-    m["complete"] = bool(len(tstar) and tstar[-1] >= COMPLETE_TSTAR - 1e-6)
+    m["complete"] = bool(len(tstar) and tstar[-1] >= complete_tstar - 1e-6)
     return m
 
 
@@ -218,9 +219,8 @@ def sensor_metrics(tstar, pstar, reference, complete_tstar=COMPLETE_TSTAR):
     moving average against the reference's moving average over RMS_TSTAR (on the reference's samples, ours
     interpolated; over the part both cover, whose end is recorded). `complete`: the run reached complete_tstar
     (TrixiParticles' own runs end at t* 7.0: they are judged with complete_tstar 7.0)."""
-    m = signal_metrics(tstar, pstar)
+    m = signal_metrics(tstar, pstar, complete_tstar)
     r = signal_metrics(*reference)
-    m["complete"] = bool(len(tstar) and tstar[-1] >= complete_tstar - 1e-6)
     rt, rp = reference
     r_smooth = moving_average(rt, rp, SMOOTHING_TSTAR)
     smooth = moving_average(tstar, pstar, SMOOTHING_TSTAR)

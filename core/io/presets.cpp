@@ -13,7 +13,8 @@ nlohmann::json removing(nlohmann::json solver, const std::vector<const char*>& u
 }
 
 // What the review's three simulations share: the gradient of eq. 18, the free surface of eq. 31, the
-// pair parameters of the collision step and the walls as Poisson unknowns; `own` adds the rest.
+// pair parameters of the collision step and the walls as Poisson unknowns; `own` adds the rest (and
+// accurate, which starts from them, replaces the first two).
 nlohmann::json review_solver(const nlohmann::json& own, const std::vector<const char*>& unused) {
   nlohmann::json solver = {{"gradient", "sanchez_mondragon"},
                            {"free_surface", "pnd_beta"},
@@ -24,6 +25,10 @@ nlohmann::json review_solver(const nlohmann::json& own, const std::vector<const 
   solver.update(own);
   return removing(solver, unused);
 }
+
+// The radii (number density, gradient, Laplacian) of the presets with the smooth kernels 5 and 6, which
+// put almost no weight on the 2 l0 shell at 2.1 l0 (presets() below).
+nlohmann::json smooth_kernel_radii() { return {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}; }
 
 }  // namespace
 
@@ -99,7 +104,7 @@ const std::vector<Preset>& presets() {
                                   {"laplacian", "standard"},
                                   {"turbulence", "none"},
                                   {"poisson_moment", "none"},
-                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                  {"radii", smooth_kernel_radii()}},
                                  {"relaxation", "sound_speed"})}},
        1.083},
       {"paper-wc",
@@ -112,7 +117,7 @@ const std::vector<Preset>& presets() {
                                   {"lambda", "standard"},
                                   {"laplacian", "xu_jin"},
                                   {"turbulence", "sps_les"},
-                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                  {"radii", smooth_kernel_radii()}},
                                  {"linear_solver", "relaxation", "compressibility", "gamma", "poisson_moment"})}},
        0.336},
       // Beyond the review (issue 26): the catalogue's most accurate combination for violent flows found on
@@ -140,7 +145,7 @@ const std::vector<Preset>& presets() {
                                   {"turbulence", "none"},
                                   {"collision", "wall_surface"},
                                   {"poisson_moment", "none"},
-                                  {"radii", {{"number_density", 3.1}, {"gradient", 3.1}, {"laplacian", 3.1}}}},
+                                  {"radii", smooth_kernel_radii()}},
                                  {"gamma", "sound_speed"})}},
        1.317},
   };

@@ -16,6 +16,20 @@ namespace {
 // stays small.
 constexpr std::size_t kBlocksPerThread = 32;
 constexpr std::size_t kUnsorted = static_cast<std::size_t>(-1);
+
+// Inside a parallel region: fill_block(b) for every block of [0, blocks), in each thread's run of
+// blocks (shares) where the loops share statically, else taken one by one as threads finish.
+template <typename FillBlock>
+void fill_each_block(const ParticleShares& shares, long blocks, bool in_runs, FillBlock fill_block) {
+  if (in_runs) {
+    shares.run_own_range(blocks, [&](long first, long last) {
+      for (long b = first; b < last; ++b) fill_block(b);
+    });
+  } else {
+#pragma omp for schedule(dynamic, 1)
+    for (long t = 0; t < blocks; ++t) fill_block(t);
+  }
+}
 }  // namespace
 
 void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, double radius,
@@ -224,14 +238,7 @@ bool NeighbourSearch::fill(Regions& list, long n, Row row) {
       list.used[t] = k - list.region[t];
       fits = fits && k <= limit;
     };
-    if (in_runs) {
-      list.shares.run_own_range(blocks, [&](long first, long last) {
-        for (long b = first; b < last; ++b) fill_block(b);
-      });
-    } else {
-#pragma omp for schedule(dynamic, 1)
-      for (long t = 0; t < blocks; ++t) fill_block(t);
-    }
+    fill_each_block(list.shares, blocks, in_runs, fill_block);
   }
   return fits;
 }
@@ -294,14 +301,7 @@ bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
       pairs_.used[t] = pk - pairs_.region[t];
       fits = fits && k <= limit && pk <= pair_limit;
     };
-    if (in_runs) {
-      verlet_.shares.run_own_range(blocks, [&](long first, long last) {
-        for (long b = first; b < last; ++b) fill_block(b);
-      });
-    } else {
-#pragma omp for schedule(dynamic, 1)
-      for (long t = 0; t < blocks; ++t) fill_block(t);
-    }
+    fill_each_block(verlet_.shares, blocks, in_runs, fill_block);
   }
   return fits;
 }
