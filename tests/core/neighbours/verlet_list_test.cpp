@@ -1,8 +1,10 @@
 // The Verlet list (issue 27): the pairs and weights a build() gives from a list kept over several
 // moves are those of a search at each build (skin 0), bit for bit and in the same order, with
-// particles lost on the way, and after invalidate() (a restored checkpoint).
+// particles lost on the way, a particle crossing the others, and after invalidate() (a restored
+// checkpoint).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -63,12 +65,24 @@ void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l
   kept.cache_weights(kernel, radii);
   fresh.cache_weights(kernel, radii);
   std::normal_distribution<double> step(0.0, 0.01 * kL0);
+  // A jet particle crossing the cloud at 0.12 l0 a move, from its left edge, mid-height: it meets
+  // particles that were beyond radius + skin at the last search, the case the half-skin rule is for.
+  std::size_t jet = p.size();
+  for (std::size_t i = 6; i < p.size(); ++i) {
+    const bool mid = std::abs(p.position[i].y() - 1.0 * cells * kL0) < kL0;
+    if (p.type[i] == mps::ParticleType::fluid && mid && i % 97 >= 60 &&
+        (jet == p.size() || p.position[i].x() < p.position[jet].x())) {
+      jet = i;
+    }
+  }
+  ASSERT_LT(jet, p.size());
   for (int move = 0; move < 60; ++move) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.type[i] != mps::ParticleType::fluid) continue;
       for (int a = 0; a < dimension; ++a) p.position[i][a] += step(random);
       if (i % 97 == static_cast<std::size_t>(move)) p.type[i] = mps::ParticleType::lost;  // some leave
     }
+    p.position[jet].x() += 0.12 * kL0;
     if (move == 1) p.position[3] = mps::Vec3::Constant(1e3);  // far outside, and lost
     if (move == 1) p.type[3] = mps::ParticleType::lost;
     if (move == 40) kept.invalidate();
