@@ -19,7 +19,8 @@ Prints, from a run folder of case.json (write frames often: time.output_interval
 6. the share of the covered first-layer particles of the right wall (below the water's top
    at the wall minus 2 l0) flagged free surface over the plateau, and Ritter's (1892)
    momentum flux rho (u^2 h + g h^2 / 2) of the ideal dam-break wave at the wall's distance
-   from the dam, averaged over the plateau, against the right wall's integrated pressure.
+   from the dam, averaged over the plateau, against the right wall's integrated pressure;
+7. the interior fluid's number density next to the right wall by distance from its surface (crowding).
 A probe reading below the pressure of the fluid next to it points at the wall's pressure; a
 closed budget says the wall pressure is the force that decelerates the simulated flow.
 
@@ -204,6 +205,26 @@ def covered_wall(plateau_frames):
           f"Ritter's momentum flux at x = {WALL_X - DAM_X:.2f} m from the dam {flux:.0f} N/m")
 
 
+def crowding(plateau_frames, first, low=0.25, bins=4):
+    """Section 7: the interior fluid's number density against the lattice's n0 (the first frame's median
+    of interior fluid) by distance from the right wall's surface, in l0/2 bins, below `low` m: a
+    formulation that lets water pile onto the wall shows n/n0 above 1 and many particles in the first bin."""
+    f0 = first.arrays
+    n0 = np.median(f0["number_density"][(f0["type"] == FLUID) & (f0["free_surface"] == 0)])
+    counts, sums = np.zeros(bins), np.zeros(bins)
+    for f in plateau_frames:
+        inner = f.fluid & (f.arrays["free_surface"] == 0) & (f.y < low)
+        k = np.floor((WALL_X - f.x[inner]) / (0.5 * f.l0)).astype(int)
+        for b in range(bins):
+            counts[b] += np.count_nonzero(k == b)
+            sums[b] += f.arrays["number_density"][inner][k == b].sum() / n0
+    cells = " | ".join(f"{b / 2:.1f}-{(b + 1) / 2:.1f} l0: n/n0 {sums[b] / max(counts[b], 1):.3f} ({counts[b]:.0f})"
+                       for b in range(bins))
+    print(f"\ninterior fluid below {low} m by distance from the right wall's surface over t* "
+          f"{plateau_frames[0].tstar:.2f}-{plateau_frames[-1].tstar:.2f}"
+          f" (particle-frames): {cells}")
+
+
 def arguments():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("run")
@@ -232,6 +253,7 @@ def main():
     energy(listed, l0)
     arrival(a.run, listed, l0, probe, picked[0].y[probe], a.column)
     covered_wall(plateau_frames)
+    crowding(plateau_frames, Frame(*listed[0], l0))
 
 
 if __name__ == "__main__":
