@@ -417,6 +417,17 @@ std::size_t NeighbourSearch::finish_row(int* index, double* distance, std::size_
   return kept;
 }
 
+namespace {
+std::size_t listed(const std::vector<std::size_t>& begin, const std::vector<std::size_t>& end) {
+  std::size_t sum = 0;
+  for (std::size_t i = 0; i < begin.size(); ++i) sum += end[i] - begin[i];
+  return sum;
+}
+}  // namespace
+
+std::size_t NeighbourSearch::pair_count() const { return listed(pairs_.begin, pairs_.end); }
+std::size_t NeighbourSearch::verlet_pair_count() const { return verlet_valid_ ? listed(verlet_.begin, verlet_.end) : 0; }
+
 void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
   ++builds_;
   order_keys(position, type);

@@ -50,6 +50,10 @@ class NeighbourSearch {
   // Searches (Verlet lists built) and build() calls since configure().
   long searches() const { return searches_; }
   long builds() const { return builds_; }
+  // Pairs listed now (closer than radius()) and in the Verlet list (closer than radius + skin at its
+  // search), summed over the particles: what the benchmark's bytes-moved model reads.
+  std::size_t pair_count() const;
+  std::size_t verlet_pair_count() const;
 
   // After small moves (a collision step), without a new search: drops the pairs that are now at
   // or beyond the radius (every listed pair stays closer than radius()) and stores the weights anew.

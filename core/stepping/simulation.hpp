@@ -99,6 +99,7 @@ class Simulation {
   // Neighbour searches (Verlet lists built) and requests for the pairs, since this object was built.
   long neighbour_searches() const { return neighbours_.searches(); }
   long neighbour_requests() const { return neighbours_.builds(); }
+  const NeighbourSearch& neighbours() const { return neighbours_; }
   Vec3 domain_min() const { return domain_min_; }
   Vec3 domain_max() const { return domain_max_; }
 

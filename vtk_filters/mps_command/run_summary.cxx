@@ -62,8 +62,13 @@ nlohmann::json run_summary(const mps::Simulation& simulation, const std::string&
       step_time > 0.0 ? static_cast<double>(fluid) * static_cast<double>(stats.steps) / step_time : 0.0;
   s["max_courant"] = stats.max_courant;
   // How often the Verlet list was built anew (neighbour_search.hpp), in this process's steps.
-  s["neighbour_searches"] = {{"searches", simulation.neighbour_searches()},
-                             {"requests", simulation.neighbour_requests()}};
+  // The pairs of the last step's list and Verlet list, per particle (the benchmark's bytes-moved model).
+  const double per_particle = p.size() > 0 ? 1.0 / static_cast<double>(p.size()) : 0.0;
+  s["neighbour_searches"] = {
+      {"searches", simulation.neighbour_searches()},
+      {"requests", simulation.neighbour_requests()},
+      {"pairs_per_particle", static_cast<double>(simulation.neighbours().pair_count()) * per_particle},
+      {"verlet_pairs_per_particle", static_cast<double>(simulation.neighbours().verlet_pair_count()) * per_particle}};
   s["solver_iterations"] = {{"mean", stats.mean_solver_iterations()}, {"max", stats.solver_iterations_max}};
   const auto& sc = simulation.scales();
   s["reference"] = {{"n0", sc.number_density.n0},
