@@ -35,6 +35,16 @@ bool contact_normal(const Vec3& s, const Vec3& d, double distance, Vec3& normal)
 
 }  // namespace
 
+// A pair whose separation s at the step's start exceeds distance + |d| cannot come within the distance
+// over the step; |s|^2 >= 2 (distance^2 + |d|^2) >= (distance + |d|)^2 says so without a square root
+// (with a margin far above the rounding of contact_normal's tests, so that it drops only pairs that
+// contact_normal would drop: the results do not change). Almost every listed pair is that far, so the
+// branch is predictable, where contact_normal's are a coin toss (issue 27: the collision was 17 % of a
+// paper-original step, most of it in mispredicted branches).
+bool PairCollision::out_of_reach(const Vec3& separation, const Vec3& change) const {
+  return separation.squaredNorm() >= 2.000001 * (distance_ * distance_ + change.squaredNorm());
+}
+
 bool PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
   change_.resize(n);  // each element written below, on the threads (no serial fill first)
@@ -76,8 +86,10 @@ bool PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
         if (fixed && std::find(hit.begin(), hit.end(), j) != hit.end()) continue;
         const Vec3 start_j = particles.position[j] + ahead * particles.velocity[j] - dt * particles.velocity[j];
         const Vec3 relative = particles.velocity[j] - particles.velocity[i];
+        const Vec3 separation = start_j - start_i, change = dt * relative;
+        if (out_of_reach(separation, change)) continue;
         Vec3 normal;
-        if (!contact_normal(start_j - start_i, dt * relative, distance_, normal)) continue;
+        if (!contact_normal(separation, change, distance_, normal)) continue;
         const double approach = relative.dot(normal);
         if (approach >= 0.0) continue;
         du += factor * approach * normal;

@@ -59,6 +59,7 @@ class PairCollision : public CollisionModel {
 
  private:
   static constexpr int kMaxPasses = 16;
+  bool out_of_reach(const Vec3& separation, const Vec3& change) const;
   double distance_;
   double restitution_;
   std::vector<Vec3> change_;

@@ -13,3 +13,9 @@ target_compile_options(coarse_domains PRIVATE -Wall -Wextra)
 add_executable(team_barrier_cost team_barrier_cost.cpp)
 target_link_libraries(team_barrier_cost PRIVATE mps_core)
 target_compile_options(team_barrier_cost PRIVATE -Wall -Wextra)
+
+# A STREAM-like bandwidth probe; mps_basic_benchmark.py runs it (OpenMP as core/ finds it).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_executable(stream_probe stream_probe.cpp)
+target_link_libraries(stream_probe PRIVATE OpenMP::OpenMP_CXX)
+target_compile_options(stream_probe PRIVATE -Wall -Wextra)
