@@ -33,24 +33,26 @@ bool contact_normal(const Vec3& s, const Vec3& d, double distance, Vec3& normal)
   return true;
 }
 
-}  // namespace
-
 // A pair whose separation s at the step's start exceeds distance + |d| cannot come within the distance
 // over the step; |s|^2 >= 2 (distance^2 + |d|^2) >= (distance + |d|)^2 says so without a square root
 // (with a margin far above the rounding of contact_normal's tests, so that it drops only pairs that
 // contact_normal would drop: the results do not change). Almost every listed pair is that far, so the
 // branch is predictable, where contact_normal's are a coin toss (issue 27: the collision was 17 % of a
 // paper-original step, most of it in mispredicted branches).
-bool PairCollision::out_of_reach(const Vec3& separation, const Vec3& change) const {
-  return separation.squaredNorm() >= 2.000001 * (distance_ * distance_ + change.squaredNorm());
+bool out_of_reach(const Vec3& separation, const Vec3& change, double distance) {
+  return separation.squaredNorm() >= 2.000001 * (distance * distance + change.squaredNorm());
 }
 
-bool PairCollision::apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) {
+}  // namespace
+
+bool PairCollision::apply(Particles& particles, const NeighbourSearch& search, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
+  const PairRows neighbours = search.candidates();
   change_.resize(n);  // each element written below, on the threads (no serial fill first)
   // The step takes each particle from r^n to r^n + dt u: from where it stands minus dt u at r*, from
-  // where it stands at r^n. The search (at r* or r^n) holds every pair that can meet within
-  // `distance` while each moves less than (re - distance)/2: a Courant number below 0.8 at re = 2.1 l0.
+  // where it stands at r^n. The Verlet list (at r* or r^n) holds every pair closer than the search
+  // radius re where the particles stand, so every pair that can meet within `distance` while each
+  // moves less than (re - distance)/2: a Courant number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
   const double shift = at_predicted ? dt : 0.0;
@@ -87,7 +89,7 @@ bool PairCollision::apply(Particles& particles, const NeighbourSearch& neighbour
         const Vec3 start_j = particles.position[j] + ahead * particles.velocity[j] - dt * particles.velocity[j];
         const Vec3 relative = particles.velocity[j] - particles.velocity[i];
         const Vec3 separation = start_j - start_i, change = dt * relative;
-        if (out_of_reach(separation, change)) continue;
+        if (out_of_reach(separation, change, distance_)) continue;
         Vec3 normal;
         if (!contact_normal(separation, change, distance_, normal)) continue;
         const double approach = relative.dot(normal);
@@ -117,14 +119,14 @@ void CollisionWallSurface::after_correction(Particles& particles, const Neighbou
   // Each particle reads only its own position and the fixed walls': no pass of its own is needed.
   for_each_particle(wall_shares_, n, [&](long i) {
     if (!particles.is_fluid(i)) return;
-    const Vec3 du = wall_change(particles, neighbours, i, particles.position[i]);
+    const Vec3 du = wall_change(particles, neighbours.rows(), i, particles.position[i]);
     particles.velocity[i] += du;
     particles.position[i] += dt * du;
   });
 }
 
 // The normal where i stands, its distance from the wall at xi.
-Vec3 CollisionWallSurface::wall_change(const Particles& particles, const NeighbourSearch& neighbours, std::size_t i,
+Vec3 CollisionWallSurface::wall_change(const Particles& particles, const PairRows& neighbours, std::size_t i,
                                        const Vec3& xi) const {
   const double radius = normal_radius_;
   Vec3 outward = Vec3::Zero();  // sum of w (x_j - x_i) over the wall and dummy neighbours

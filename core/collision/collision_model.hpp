@@ -17,8 +17,10 @@ class CollisionModel {
   // Adjusts the fluid velocities u* so that no pair comes closer than the model's distance on the
   // way from r^n to the predicted positions r* = r^n + dt u*. With `at_predicted` the particles
   // stand at r* (the PND step) and move by the velocity change times dt; otherwise they stand at r^n
-  // (the divergence step, which keeps r^n for its pressure) and nothing moves. Returns false where
-  // the model gave up with pairs still closing in (the run counts such steps, summary.json).
+  // (the divergence step, which keeps r^n for its pressure) and nothing moves. It reads the Verlet
+  // list's pairs (NeighbourSearch::candidates): update_verlet_list() or build() where the particles
+  // stand first. Returns false where the model gave up with pairs still closing in (the run counts
+  // such steps, summary.json).
   virtual bool apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) = 0;
   // After the pressure correction, on u^{n+1} and r^{n+1} = r^n + dt u^{n+1}; `neighbours` is the
   // search the pressure used. A velocity change du moves the particle by dt du.
@@ -52,14 +54,13 @@ class PairCollision : public CollisionModel {
  protected:
   virtual bool collides_with(ParticleType partner) const = 0;
   // The velocity change the wall gives fluid particle i tested at xi (where the step takes it).
-  virtual Vec3 wall_change(const Particles&, const NeighbourSearch&, std::size_t, const Vec3&) const {
+  virtual Vec3 wall_change(const Particles&, const PairRows&, std::size_t, const Vec3&) const {
     return Vec3::Zero();
   }
   double restitution() const { return restitution_; }
 
  private:
   static constexpr int kMaxPasses = 16;
-  bool out_of_reach(const Vec3& separation, const Vec3& change) const;
   double distance_;
   double restitution_;
   std::vector<Vec3> change_;
@@ -108,7 +109,7 @@ class CollisionWallSurface final : public PairCollision {
 
  protected:
   bool collides_with(ParticleType partner) const override { return partner == ParticleType::fluid; }
-  Vec3 wall_change(const Particles& particles, const NeighbourSearch& neighbours, std::size_t i,
+  Vec3 wall_change(const Particles& particles, const PairRows& neighbours, std::size_t i,
                    const Vec3& xi) const override;
 
  private:

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "parallel/loop_schedule.hpp"
 #include "parallel/resize_discarding.hpp"
@@ -15,7 +17,6 @@ namespace {
 // threads can be balanced to a few per cent, few enough that the room each region keeps (64 pairs)
 // stays small.
 constexpr std::size_t kBlocksPerThread = 32;
-constexpr std::size_t kUnsorted = static_cast<std::size_t>(-1);
 
 // Inside a parallel region: fill_block(b) for every block of [0, blocks), in each thread's run of
 // blocks (shares) where the loops share statically, else taken one by one as threads finish.
@@ -48,7 +49,7 @@ void NeighbourSearch::configure(const Vec3& domain_min, const Vec3& domain_max, 
   searches_ = builds_ = 0;
 }
 
-void NeighbourSearch::cache_weights(const Kernel& kernel, const std::vector<double>& radii) {
+void NeighbourSearch::use_radii(const Kernel& kernel, const std::vector<double>& radii) {
   kernel_ = &kernel;
   weight_radius_.clear();
   for (double re : radii) {
@@ -57,6 +58,19 @@ void NeighbourSearch::cache_weights(const Kernel& kernel, const std::vector<doub
     }
   }
   weight_.assign(weight_radius_.size(), {});
+  inner_radius_.clear();
+  for (double re : weight_radius_) {
+    if (re < radius_) inner_radius_.push_back(re);
+  }
+  std::sort(inner_radius_.begin(), inner_radius_.end());
+  if (inner_radius_.size() > 2) throw std::logic_error("NeighbourSearch::use_radii: at most three radii");
+  inner_end_.assign(inner_radius_.size(), {});
+  verlet_valid_ = false;
+}
+
+std::size_t NeighbourSearch::no_class_for(double re) {
+  throw std::logic_error("NeighbourSearch::end(i, re): re = " + std::to_string(re) +
+                         " m is below the search radius and not one of use_radii()'s");
 }
 
 bool NeighbourSearch::contains(const Vec3& x) const {
@@ -73,9 +87,8 @@ long NeighbourSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
-// visit(j, r^2, near) for the candidates in cell order, which within a cell is index order: the order of
-// order_key_ (the cell search at radius gave the pairs in it); near: r^2 below (radius + skin)^2 and
-// j not i, a coin toss to the branch predictor, left to visit to use without a branch. The cells of side
+// visit(j, r^2, near) for the candidates in cell order, which within a cell is index order; near: r^2
+// below (radius + skin)^2 and j not i, a coin toss to the branch predictor, left to visit to use without a branch. The cells of side
 // radius are scanned as far as radius + skin reaches: in each row of cells (along x), the run of
 // cells that the circle (sphere) of radius + skin around x_i meets, found with a margin far above
 // rounding (the exact test is the candidate's r^2).
@@ -186,11 +199,13 @@ void NeighbourSearch::bin_particles(const std::vector<Vec3>& position, const std
   }
 }
 
-// The weights of the pairs from `first` on at these distances, for each cached radius: one kernel
-// call per particle and radius.
-void NeighbourSearch::store_weights(std::size_t first, const double* distance, std::size_t count) {
+// The weights of particle i's pairs, from `first` on, at these distances (in the row's order, by
+// class), for each radius of use_radii() those closer than it: one kernel call per radius.
+void NeighbourSearch::store_weights(long i, std::size_t first, const double* distance, std::size_t count) {
   for (std::size_t s = 0; s < weight_radius_.size(); ++s) {
-    kernel_->weights(distance, count, weight_radius_[s], weight_[s].data() + first);
+    const double re = weight_radius_[s];
+    const std::size_t closer = re >= radius_ ? count : inner_end_[inner_class(re)][i];
+    kernel_->weights(distance, closer, re, weight_[s].data() + first);
   }
 }
 
@@ -253,8 +268,7 @@ void NeighbourSearch::size_pairs() {
 }
 
 // A new Verlet list: the pairs closer than radius + skin at `position`, of the particles not lost,
-// each particle's in the order of order_key_ at these positions (for_each_candidate); and in the
-// same pass the pairs closer than radius (the list build() gives), from the same squared distances
+// each particle's by index (found in cell order, then sorted); and in the same pass the pairs closer than radius (the list build() gives), from the same squared distances
 // the filter would compute (filter_row), so that a build() that searches reads no pair twice.
 // False where some region of either list was too small (their used then says what each needs).
 bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
@@ -273,24 +287,35 @@ bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
       for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
         verlet_.begin[i] = k;
         pairs_.begin[i] = pk;
-        if (particle_cell_[i] >= 0) {
-          std::size_t near = 0, room = scratch.index.size();
+        if (particle_cell_[i] < 0) {
+          no_pairs(i, pk);
+        } else {
+          auto& candidates = scratch.candidates;
+          std::size_t m = 0;
           for_each_candidate(i, position[i], [&](int j, double r2, bool in_list) {
-            if (k < limit) verlet_index_[k] = j;  // kept where in_list, else written over by the next
-            k += static_cast<std::size_t>(in_list);
-            if (near == room) {
-              room = 2 * room + 64;
-              scratch.index.resize(room);
-              scratch.distance.resize(room);
-            }
-            scratch.index[near] = j;
-            scratch.distance[near] = r2;
-            near += static_cast<std::size_t>(in_list & (r2 < r2max));
+            if (m == candidates.size()) candidates.resize(2 * m + 64);
+            candidates[m] = {j, r2};  // kept where in_list, else written over by the next
+            m += static_cast<std::size_t>(in_list);
           });
-          const std::size_t kept = finish_row(scratch.index.data(), scratch.distance.data(), near);
+          // By index: the order every later build() keeps (the class docs).
+          std::sort(candidates.begin(), candidates.begin() + static_cast<long>(m),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+          if (scratch.index.size() < m) {
+            scratch.index.resize(m);
+            scratch.distance.resize(m);
+          }
+          std::size_t near = 0;
+          for (std::size_t a = 0; a < m; ++a) {
+            if (k + a < limit) verlet_index_[k + a] = candidates[a].first;
+            scratch.index[near] = candidates[a].first;
+            scratch.distance[near] = candidates[a].second;
+            near += static_cast<std::size_t>(candidates[a].second < r2max);
+          }
+          k += m;
+          const std::size_t kept = finish_row(i, scratch.index.data(), scratch.distance.data(), near, scratch);
           if (pk + kept <= pair_limit) {
             std::copy(scratch.index.data(), scratch.index.data() + kept, index_.data() + pk);
-            store_weights(pk, scratch.distance.data(), kept);
+            store_weights(i, pk, scratch.distance.data(), kept);
           }
           pk += kept;
         }
@@ -346,42 +371,26 @@ bool NeighbourSearch::verlet_holds(const std::vector<Vec3>& position, const std:
   return holds;
 }
 
-// Each particle's key in the order of a cell search with cells of side radius (by cell, then by
-// index within a cell, for_each_candidate of the search the Verlet list replaced): sums over the
-// pairs run in that order whenever the Verlet list was built.
-void NeighbourSearch::order_keys(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
-  const long n = static_cast<long>(position.size());
-  order_key_.resize(position.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) order_key_[i] = type[i] == ParticleType::lost ? -1 : cell_of(position[i]) * n + i;
-}
-
-// Particle i's pairs closer than radius() among its m Verlet pairs v, in the order of v, with the
-// tests of the cell search at radius on the same numbers (r^2 < radius^2, then r < radius): their
-// indices into `out` (scratch.index where null), their distances into scratch.distance; kUnsorted
-// where v is not in order_key_ order. The first test, a coin toss to the branch predictor, without a
-// branch; the square roots of the pairs that pass it in packets (correctly rounded either way).
-std::size_t NeighbourSearch::filter_row(const std::vector<Vec3>& position, long i, const int* v, std::size_t m,
-                                        int* out, RowScratch& scratch) const {
+// Particle i's pairs closer than radius() among its m Verlet pairs v, in the order of v, of the
+// particles not lost, with the tests of the search on the same numbers (r^2 < radius^2, then r <
+// radius): their indices into `out` (scratch.index where null), their distances into
+// scratch.distance. The first test, a coin toss to the branch predictor, without a branch; the
+// square roots of the pairs that pass it in packets (correctly rounded either way).
+std::size_t NeighbourSearch::filter_row(const std::vector<Vec3>& position, const std::vector<ParticleType>& type,
+                                        long i, const int* v, std::size_t m, int* out, RowScratch& scratch) {
   if (scratch.index.size() < m) {
     scratch.index.resize(m);
     scratch.distance.resize(m);
   }
   int* const index = out ? out : scratch.index.data();
   double* const distance = scratch.distance.data();
-  const long* const key = order_key_.data();
   const Vec3* const x = position.data();
   const double r2max = radius_ * radius_;
-  long previous = -1;
-  bool sorted = true;
   std::size_t near = 0;
   const auto test = [&](int j, double r2) {
-    const long kj = key[j];
-    sorted &= kj >= previous;
-    previous = kj;
     index[near] = j;
     distance[near] = r2;
-    near += static_cast<std::size_t>((kj >= 0) & (r2 < r2max));
+    near += static_cast<std::size_t>((type[j] != ParticleType::lost) & (r2 < r2max));
   };
   if (dimension_ == 2) {
     // (x_j - x_i).squaredNorm() sums x^2 + y^2, then z^2: + 0 changes no bit.
@@ -398,14 +407,14 @@ std::size_t NeighbourSearch::filter_row(const std::vector<Vec3>& position, long 
       test(j, (x[j] - xi).squaredNorm());
     }
   }
-  if (!sorted) return kUnsorted;
-  return finish_row(index, distance, near);
+  return finish_row(i, index, distance, near, scratch);
 }
 
-// The near pairs (index, r^2 in distance, r^2 < radius^2) to those with r < radius, r in distance:
-// the square roots in packets (correctly rounded either way); r^2 just below radius^2 with r
-// rounded up to radius is rare, and dropped as the cell search did. Returns how many are kept.
-std::size_t NeighbourSearch::finish_row(int* index, double* distance, std::size_t near) const {
+// Particle i's near pairs (index, r^2 in distance, r^2 < radius^2) to those with r < radius, r in
+// distance, ordered by the radii (order_by_radii): the square roots in packets (correctly rounded
+// either way); r^2 just below radius^2 with r rounded up to radius is rare, and dropped as the cell
+// search did. Returns how many are kept.
+std::size_t NeighbourSearch::finish_row(long i, int* index, double* distance, std::size_t near, RowScratch& scratch) {
   Eigen::Map<Eigen::ArrayXd> r(distance, static_cast<Eigen::Index>(near));
   r = r.sqrt();
   std::size_t kept = 0;
@@ -414,7 +423,44 @@ std::size_t NeighbourSearch::finish_row(int* index, double* distance, std::size_
     index[kept] = index[a];
     distance[kept++] = distance[a];
   }
+  order_by_radii(i, index, distance, kept, scratch);
   return kept;
+}
+
+// A lost particle's row: empty at every radius. Returns k.
+std::size_t NeighbourSearch::no_pairs(long i, std::size_t k) {
+  for (auto& ends : inner_end_) ends[i] = 0;
+  return k;
+}
+
+// Particle i's `count` pairs (index, r) by class: those closer than the smallest inner radius first,
+// then those closer than the next, then the rest, each class in the order it had (a stable sort, one
+// pass per class, without branches: which class a pair is in is a coin toss to the branch predictor);
+// inner_end_ takes where each radius's pairs end.
+void NeighbourSearch::order_by_radii(long i, int* index, double* distance, std::size_t count, RowScratch& scratch) {
+  const std::size_t inner = inner_radius_.size();
+  if (inner == 0) return;
+  if (scratch.class_index.size() <= count) {  // one more: a pass writes past its class's last pair
+    scratch.class_index.resize(count + 1);
+    scratch.class_distance.resize(count + 1);
+    scratch.pair_class.resize(count + 1);
+  }
+  for (std::size_t a = 0; a < count; ++a) {
+    std::uint8_t c = 0;
+    for (std::size_t s = 0; s < inner; ++s) c += static_cast<std::uint8_t>(!(distance[a] < inner_radius_[s]));
+    scratch.pair_class[a] = c;
+  }
+  std::size_t placed = 0;
+  for (std::size_t c = 0; c <= inner; ++c) {
+    for (std::size_t a = 0; a < count; ++a) {
+      scratch.class_index[placed] = index[a];
+      scratch.class_distance[placed] = distance[a];
+      placed += static_cast<std::size_t>(scratch.pair_class[a] == c);
+    }
+    if (c < inner) inner_end_[c][i] = static_cast<std::uint32_t>(placed);
+  }
+  std::copy(scratch.class_index.begin(), scratch.class_index.begin() + static_cast<long>(count), index);
+  std::copy(scratch.class_distance.begin(), scratch.class_distance.begin() + static_cast<long>(count), distance);
 }
 
 namespace {
@@ -430,9 +476,9 @@ std::size_t NeighbourSearch::verlet_pair_count() const { return verlet_valid_ ? 
 
 void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
   ++builds_;
-  order_keys(position, type);
   const long n = static_cast<long>(position.size());
   pairs_.prepare(position.size());
+  for (auto& ends : inner_end_) ends.resize(position.size());
   if (index_.size() < pairs_.region.back() || (!weight_.empty() && weight_[0].size() < pairs_.region.back())) {
     size_pairs();
   }
@@ -441,27 +487,16 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
     return;
   }
   const auto row = [&](long i, std::size_t k, std::size_t limit, RowScratch& scratch) {
-    if (order_key_[i] < 0) return k;
-    int* const v = verlet_index_.data() + verlet_.begin[i];
+    if (type[i] == ParticleType::lost) return no_pairs(i, k);
+    const int* const v = verlet_index_.data() + verlet_.begin[i];
     const std::size_t m = verlet_.end[i] - verlet_.begin[i];
     // Straight into the region where the whole Verlet row would fit, else by way of scratch.
     const bool direct = k + m <= limit;
     int* const out = direct ? index_.data() + k : nullptr;
-    std::size_t kept = filter_row(position, i, v, m, out, scratch);
-    if (kept == kUnsorted) {
-      // A neighbour changed cell since the last build (the search sorted the row): an insertion
-      // sort puts the nearly ordered row right in about one pass.
-      for (std::size_t a = 1; a < m; ++a) {
-        const int j = v[a];
-        std::size_t c = a;
-        for (; c > 0 && order_key_[j] < order_key_[v[c - 1]]; --c) v[c] = v[c - 1];
-        v[c] = j;
-      }
-      kept = filter_row(position, i, v, m, out, scratch);
-    }
+    const std::size_t kept = filter_row(position, type, i, v, m, out, scratch);
     if (k + kept <= limit) {
       if (!direct) std::copy(scratch.index.data(), scratch.index.data() + kept, index_.data() + k);
-      store_weights(k, scratch.distance.data(), kept);
+      store_weights(i, k, scratch.distance.data(), kept);
     }
     return k + kept;
   };
@@ -480,28 +515,8 @@ void NeighbourSearch::release_binning() {
   UninitialisedVector<long>().swap(block_slot_);
 }
 
-// Moves nothing in the Verlet list: the moves count toward the next build()'s check (they are in
-// the positions it compares with the search's).
-void NeighbourSearch::refresh(const std::vector<Vec3>& position) {
-  const long n = static_cast<long>(pairs_.begin.size());
-#pragma omp parallel
-  {
-    std::vector<double> distance;  // of particle i's pairs that stay
-#pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      std::size_t kept = pairs_.begin[i];  // the pairs still closer than the radius move up, in order
-      distance.clear();
-      for (std::size_t k = pairs_.begin[i]; k < pairs_.end[i]; ++k) {
-        const int j = index_[k];
-        const double r = pair_distance(position, i, j);
-        if (r >= radius_) continue;
-        index_[kept++] = j;
-        distance.push_back(r);
-      }
-      pairs_.end[i] = kept;
-      store_weights(pairs_.begin[i], distance.data(), distance.size());
-    }
-  }
+void NeighbourSearch::update_verlet_list(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
+  if (!verlet_holds(position, type)) build(position, type);
 }
 
 }  // namespace mps

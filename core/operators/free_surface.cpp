@@ -30,11 +30,8 @@ void FreeSurfaceNeighbourCount::flag(Particles& particles, const NeighbourSearch
     bool surface = false;
     if (particles.carries_pressure(i) && density < beta_ * scale.n0) {
       int count = 0;
-      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
-        if (particles.type[neighbours.neighbour(k)] != ParticleType::lost &&
-            neighbours.within(particles.position, i, k, scale.re)) {
-          ++count;
-        }
+      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
+        count += particles.type[neighbours.neighbour(k)] != ParticleType::lost;
       }
       surface = density < kSurelySurface * scale.n0 || count < kCountShare * lattice_count_;
     }

@@ -23,9 +23,9 @@ void LambdaCorrected::compute(const Particles& particles, const NeighbourSearch&
     if (!particles.carries_pressure(i)) return;
     double sum_w = 0.0;
     double sum_u2w = 0.0;
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
       const int j = neighbours.neighbour(k);
-      if (particles.type[j] == ParticleType::lost || !neighbours.within(particles.position, i, k, scale.re)) continue;
+      if (particles.type[j] == ParticleType::lost) continue;
       const double w = weight(particles.position, i, k);
       sum_w += w;
       sum_u2w += (velocity[j] - velocity[i]).squaredNorm() * w;

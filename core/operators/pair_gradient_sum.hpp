@@ -35,12 +35,12 @@ void pair_gradient_sum(const Particles& particles, const NeighbourSearch& neighb
   for_each_particle(shares, n, [&](long i) {
     Result sum = zero_sum<Result>();
     if (includes_particle(i)) {
-      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
         const int j = neighbours.neighbour(k);
         if (particles.type[j] == ParticleType::lost) continue;
         const Vec3 rij = particles.position[j] - particles.position[i];
         const double r = rij.norm();  // pair_distance
-        if (r >= scale.re || r <= 0.0) continue;
+        if (r <= 0.0) continue;
         sum += (weight(particles.position, i, k) / (r * r)) * term(i, j, rij);
       }
     }

@@ -29,9 +29,9 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
     double best = particles.pressure[i];
     int where = static_cast<int>(i);
     if (particles.carries_pressure(i)) {
-      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+      for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, re); ++k) {
         const int j = neighbours.neighbour(k);
-        if (!particles.carries_pressure(j) || !neighbours.within(particles.position, i, k, re)) continue;
+        if (!particles.carries_pressure(j)) continue;
         if (particles.pressure[j] < best) {
           best = particles.pressure[j];
           where = j;
@@ -65,12 +65,11 @@ void PairwisePressureGradient<Form>::accelerate(const Particles& particles, cons
     const double p_i = particles.pressure[i];
     Vec3 sum = Vec3::Zero();
     Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
       const int j = neighbours.neighbour(k);
       if (!particles.carries_pressure(j)) continue;
       const Vec3 rij = particles.position[j] - xi;
       const double r = rij.norm();  // pair_distance
-      if (r >= scale.re) continue;
       const double f = Form::pair_pressure(p_i, particles.pressure[j], minimum(i), minimum(j));
       const double w = weight(particles.position, i, k);
       sum += f * w / (r * r) * rij;

@@ -16,9 +16,9 @@ void PairSumLaplacian::sum_pairs(const Particles& particles, const NeighbourSear
       return;
     }
     Vec3 sum = Vec3::Zero();
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
       const int j = neighbours.neighbour(k);
-      if (particles.type[j] == ParticleType::lost || !neighbours.within(particles.position, i, k, scale.re)) continue;
+      if (particles.type[j] == ParticleType::lost) continue;
       sum += weight_of(i, k) * (particles.velocity[j] - particles.velocity[i]);
     }
     laplacian[i] = factor_ * sum;

@@ -25,11 +25,8 @@ bool couples(const PressureContext& context, std::size_t i, int j) {
 
 bool has_fluid_neighbour(const PressureContext& context, std::size_t i) {
   const NeighbourSearch& nb = context.neighbours;
-  for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
-    if (context.particles.is_fluid(nb.neighbour(k)) &&
-        nb.within(context.particles.position, i, k, context.scales.laplacian.re)) {
-      return true;
-    }
+  for (std::size_t k = nb.begin(i); k < nb.end(i, context.scales.laplacian.re); ++k) {
+    if (context.particles.is_fluid(nb.neighbour(k))) return true;
   }
   return false;
 }
@@ -75,9 +72,9 @@ void PoissonPressure::assemble(const PressureContext& context) {
     const int r = row_of_[i];
     if (r < 0) return;
     int count = 1;
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, lap.re); ++k) {
       const int j = nb.neighbour(k);
-      if (row_of_[j] >= 0 && couples(context, i, j) && nb.within(p.position, i, k, lap.re)) ++count;
+      if (row_of_[j] >= 0 && couples(context, i, j)) ++count;
     }
     row_length[r + 1] = count;
   });
@@ -107,9 +104,9 @@ void PoissonPressure::assemble(const PressureContext& context) {
     const bool hydrostatic_moment = continuation || options_.hydrostatic_moment;
     double diagonal = continuation ? 0.0 : context.lambda[i] * compressibility;
     double rhs = continuation ? 0.0 : -context.lambda[i] * source_values_[i];
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, lap.re); ++k) {
       const int j = nb.neighbour(k);
-      if (!couples(context, i, j) || !nb.within(p.position, i, k, lap.re)) continue;
+      if (!couples(context, i, j)) continue;
       const double a = coefficient * weight(p.position, i, k);
       diagonal += a;
       if (row_of_[j] >= 0) entries.emplace_back(row_of_[j], -a);

@@ -16,12 +16,12 @@ void PoissonSourcePndHighOrder::compute(const PressureContext& context, std::vec
       return;
     }
     double rate = 0.0;  // (Dn/Dt)_i
-    for (std::size_t k = nb.begin(i); k < nb.end(i); ++k) {
+    for (std::size_t k = nb.begin(i); k < nb.end(i, scale.re); ++k) {
       const int j = nb.neighbour(k);
       if (p.type[j] == ParticleType::lost) continue;
       const Vec3 rij = p.position[j] - p.position[i];
       const double r = rij.norm();  // pair_distance
-      if (r >= scale.re || r <= 0.0) continue;
+      if (r <= 0.0) continue;
       rate += context.kernel.derivative(r, scale.re) * rij.dot(u[j] - u[i]) / r;
     }
     source[i] = factor * rate;

@@ -1,10 +1,9 @@
 // The entries (column, value) of one matrix row, sorted by column, as a compressed sparse row
-// keeps them. The neighbour search lists a particle's pairs row of cells by row of cells (3 rows in
-// 2D, 9 in 3D, each a run of consecutive cells along x: NeighbourSearch::for_each_candidate), and
-// where the particles are numbered along x (the lattice scenes) each row's pairs come in increasing
-// order: the entries are a few sorted runs. These are merged pairwise, O(n log runs), where a sort is
-// O(n log n): on the 3D dam break's rows of about 125 entries the assembly is 15 % faster (commit
-// ef4c80f's message).
+// keeps them. The neighbour search lists a particle's pairs by index within each class of radii
+// (neighbour_search.hpp), and the rows are numbered in particle order: the entries are a few sorted
+// runs (one per class, and the diagonal). These are merged pairwise, O(n log runs), where a sort is
+// O(n log n) (on the 3D dam break's rows of about 125 entries, then 9 runs, the assembly was 15 %
+// faster: commit ef4c80f's message).
 // Any order comes out sorted: beyond kMaxRuns runs it is std::sort. Columns are distinct, so the
 // result is the same whichever way it is sorted.
 #pragma once

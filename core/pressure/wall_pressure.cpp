@@ -11,9 +11,9 @@ void WallPressureHydrostatic::apply(Particles& particles, const NeighbourSearch&
   for_each_particle(shares_, n, [&](long i) {
     if (particles.type[i] != ParticleType::wall) return;
     double weights = 0.0, sum = 0.0;
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
       const int j = neighbours.neighbour(k);
-      if (!particles.is_fluid(j) || !neighbours.within(particles.position, i, k, scale.re)) continue;
+      if (!particles.is_fluid(j)) continue;
       const double w = weight(particles.position, i, k);
       weights += w;
       sum += w * (particles.pressure[j] + density * gravity.dot(particles.position[i] - particles.position[j]));

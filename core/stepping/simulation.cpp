@@ -84,7 +84,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
   neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
   // Every operator reads w at one of these radii: the search stores it once per pair.
-  neighbours_.cache_weights(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
+  neighbours_.use_radii(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
     if (!neighbours_.contains(x)) {
       throw InputError(spec_.name + ": geometry.domain: particles of the geometry lie outside the domain box");
@@ -173,7 +173,7 @@ void Simulation::compute_number_density() {
   const PairWeights weight = neighbours_.weights(*models_.kernel, re);
   for_each_particle(number_density_shares_, n, [&](long i) {
     double sum = 0.0;
-    for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i); ++k) {
+    for (std::size_t k = neighbours_.begin(i); k < neighbours_.end(i, re); ++k) {
       if (particles_.type[neighbours_.neighbour(k)] == ParticleType::lost) continue;
       sum += weight(particles_.position, i, k);
     }
@@ -306,27 +306,34 @@ void Simulation::step(double step_dt) {
   check_finite("velocity", particles_.velocity, "the explicit terms");
   const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
   if (at_predicted) {
-    // r* = r^n + dt u*, then the pairs at r* (EQUATIONS.md B, PND-based step 4): from the Verlet
-    // list of the step's start unless the move to r* took a particle half the skin from it.
-    PhaseTimer::Scope scope(timer_, "neighbours");
+    // r* = r^n + dt u* (EQUATIONS.md B, PND-based step 4), its pairs taken after the collision step's
+    // moves below.
     start_position_ = particles_.position;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       if (particles_.is_fluid(i)) particles_.position[i] += dt * particles_.velocity[i];
     }
     mark_lost_particles();
-    neighbours_.build(particles_.position, particles_.type);
   }
   double collision_speed = 0.0;
   if (models_.collision) {
+    if (at_predicted) {  // the collision reads the Verlet list, which must hold at r*
+      PhaseTimer::Scope scope(timer_, "neighbours");
+      neighbours_.update_verlet_list(particles_.position, particles_.type);
+    }
     PhaseTimer::Scope scope(timer_, "collision");
     PhaseTimer::Scope model_scope(timer_, "model:collision");
     if (!models_.collision->apply(particles_, neighbours_, dt, at_predicted)) note_unsettled_collision();
     check_finite("velocity", particles_.velocity, "the collision step");
     check_finite("position", particles_.position, "the collision step");
-    if (at_predicted) neighbours_.refresh(particles_.position);  // at r^n nothing moved
     // At r* the particles stood where this speed took them; at r^n it is the u* the pressure reads.
     collision_speed = fastest_fluid_speed();
+  }
+  if (at_predicted) {
+    // The pairs at r* from the Verlet list of the step's start unless the move to r* took a
+    // particle half the skin from it (one build a step more, none for the collision's moves).
+    PhaseTimer::Scope scope(timer_, "neighbours");
+    neighbours_.build(particles_.position, particles_.type);
   }
   PressureStats pressure_stats;
   {

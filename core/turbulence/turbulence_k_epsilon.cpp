@@ -26,10 +26,9 @@ void TurbulenceKEpsilon::diffuse(const Particles& particles, const NeighbourSear
   for (long i = 0; i < n; ++i) {
     if (!particles.is_fluid(i)) continue;
     double sum = 0.0;
-    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, scale.re); ++k) {
       const int j = neighbours.neighbour(k);
       if (!particles.is_fluid(j)) continue;  // no flux through walls
-      if (!neighbours.within(particles.position, i, k, scale.re)) continue;
       const double gamma = (eddy_viscosity_[i] + eddy_viscosity_[j]) / (2.0 * sigma);
       sum += gamma * (field[j] - field[i]) * weight(particles.position, i, k);
     }

@@ -1,5 +1,6 @@
 // The Verlet list (issue 27): the pairs and weights a build() gives from a list kept over several
-// moves are those of a search at each build (skin 0), bit for bit and in the same order, with
+// moves are those of a search at each build (skin 0), bit for bit and in the same order (each
+// radius's pairs first: end(i, re)), and the Verlet list holds them all (candidates), with
 // particles lost on the way, a particle crossing the others, and after invalidate() (a restored
 // checkpoint).
 #include <gtest/gtest.h>
@@ -42,12 +43,34 @@ void expect_same_pairs(const mps::NeighbourSearch& kept, const mps::NeighbourSea
       ASSERT_EQ(kept.neighbour(kept.begin(i) + a), fresh.neighbour(fresh.begin(i) + a)) << "particle " << i;
     }
   }
+  // Each radius's pairs come first in the row: those before end(i, re) are the ones closer than re.
+  for (const double re : radii) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::size_t k = kept.begin(i); k < kept.end(i); ++k) {
+        const bool closer = mps::pair_distance(p.position, i, kept.neighbour(k)) < re;
+        ASSERT_EQ(k < kept.end(i, re), closer) << "particle " << i << ", radius " << re;
+      }
+    }
+  }
   for (const double re : radii) {
     const mps::PairWeights wk = kept.weights(kernel, re), wf = fresh.weights(kernel, re);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      for (std::size_t a = 0; a < kept.end(i) - kept.begin(i); ++a) {
+      ASSERT_EQ(kept.end(i, re) - kept.begin(i), fresh.end(i, re) - fresh.begin(i)) << "particle " << i;
+      for (std::size_t a = 0; a < kept.end(i, re) - kept.begin(i); ++a) {
         ASSERT_TRUE(same_bits(wk(p.position, i, kept.begin(i) + a), wf(p.position, i, fresh.begin(i) + a)));
       }
+    }
+  }
+}
+
+// Every pair of a search at these positions is among the Verlet list's candidates.
+void expect_candidates_hold_the_pairs(const mps::PairRows& candidates, const mps::NeighbourSearch& fresh,
+                                      const mps::Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t k = fresh.begin(i); k < fresh.end(i); ++k) {
+      bool found = false;
+      for (std::size_t c = candidates.begin(i); c < candidates.end(i); ++c) found |= candidates.neighbour(c) == fresh.neighbour(k);
+      ASSERT_TRUE(found) << "particle " << i << ", neighbour " << fresh.neighbour(k);
     }
   }
 }
@@ -62,8 +85,8 @@ void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l
   mps::NeighbourSearch kept, fresh;
   kept.configure(mps::Vec3::Zero(), box, re, dimension, 0.5 * kL0);
   fresh.configure(mps::Vec3::Zero(), box, re, dimension);
-  kept.cache_weights(kernel, radii);
-  fresh.cache_weights(kernel, radii);
+  kept.use_radii(kernel, radii);
+  fresh.use_radii(kernel, radii);
   std::normal_distribution<double> step(0.0, 0.01 * kL0);
   // A jet particle crossing the cloud at 0.12 l0 a move, from its left edge, mid-height: it meets
   // particles that were beyond radius + skin at the last search, the case the half-skin rule is for.
@@ -89,11 +112,9 @@ void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l
     kept.build(p.position, p.type);
     fresh.build(p.position, p.type);
     expect_same_pairs(kept, fresh, p, kernel, radii);
-    if (move % 3 == 2) {  // a collision step's small move, then the pairs refreshed
-      p.position[5].x() += 0.02 * kL0;
-      kept.refresh(p.position);
-      fresh.refresh(p.position);
-      expect_same_pairs(kept, fresh, p, kernel, radii);
+    if (move % 3 == 2) {  // the collision step reads the Verlet list where the particles stand
+      kept.update_verlet_list(p.position, p.type);
+      expect_candidates_hold_the_pairs(kept.candidates(), fresh, p);
     }
   }
   EXPECT_EQ(fresh.searches(), fresh.builds());

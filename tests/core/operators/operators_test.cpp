@@ -117,50 +117,6 @@ TEST_P(Operators, NeighbourSearchFindsExactlyThePairsWithinTheRadius) {
   }
 }
 
-// refresh() after small moves (the collision step at r*): the pairs of the last search that are
-// still closer than the radius, in their order, with the weights of the new distances.
-TEST_P(Operators, RefreshKeepsThePairsStillWithinTheRadiusInOrder) {
-  const int dimension = GetParam();
-  const double re = 2.1;
-  LatticeBlock block(dimension, dimension == 3 ? 8 : 14, re);
-  const double radius = re * block.l0;
-  auto& x = block.particles.position;
-  std::mt19937 random(5);
-  std::uniform_real_distribution<double> jitter(-0.3 * block.l0, 0.3 * block.l0);
-  for (auto& xi : x) {
-    for (int a = 0; a < dimension; ++a) xi[a] = std::clamp(xi[a] + jitter(random), 0.0, block.cells * block.l0 - 1e-9);
-  }
-  block.neighbours.cache_weights(block.kernel, {radius});
-  block.neighbours.build(x, block.particles.type);
-  std::vector<std::vector<int>> before(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    for (std::size_t k = block.neighbours.begin(i); k < block.neighbours.end(i); ++k) {
-      before[i].push_back(block.neighbours.neighbour(k));
-    }
-  }
-  std::uniform_real_distribution<double> move(-0.2 * block.l0, 0.2 * block.l0);
-  for (auto& xi : x) {
-    for (int a = 0; a < dimension; ++a) xi[a] += move(random);
-  }
-  block.neighbours.refresh(x);
-  int dropped = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    std::vector<int> kept;
-    for (int j : before[i]) {
-      if (mps::pair_distance(x, i, j) < radius) kept.push_back(j);
-    }
-    dropped += static_cast<int>(before[i].size() - kept.size());
-    std::vector<int> found;
-    for (std::size_t k = block.neighbours.begin(i); k < block.neighbours.end(i); ++k) {
-      found.push_back(block.neighbours.neighbour(k));
-      const double w = block.kernel.weight(mps::pair_distance(x, i, block.neighbours.neighbour(k)), radius);
-      ASSERT_EQ(block.neighbours.weights(block.kernel, radius)(x, i, k), w) << "particle " << i;
-    }
-    ASSERT_EQ(found, kept) << "particle " << i;
-  }
-  EXPECT_GT(dropped, 0);  // the moves take some pairs beyond the radius
-}
-
 INSTANTIATE_TEST_SUITE_P(Dimensions, Operators, ::testing::Values(2, 3),
                          [](const auto& info) { return std::to_string(info.param) + "D"; });
 
