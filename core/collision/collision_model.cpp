@@ -47,12 +47,12 @@ bool out_of_reach(const Vec3& separation, const Vec3& change, double distance) {
 
 bool PairCollision::apply(Particles& particles, const NeighbourSearch& search, double dt, bool at_predicted) {
   const long n = static_cast<long>(particles.size());
-  const PairRows neighbours = search.candidates();
+  const PairRows neighbours = at_predicted ? search.candidates() : search.rows();
   change_.resize(n);  // each element written below, on the threads (no serial fill first)
   // The step takes each particle from r^n to r^n + dt u: from where it stands minus dt u at r*, from
-  // where it stands at r^n. The Verlet list (at r* or r^n) holds every pair closer than the search
-  // radius re where the particles stand, so every pair that can meet within `distance` while each
-  // moves less than (re - distance)/2: a Courant number below 0.8 at re = 2.1 l0.
+  // where it stands at r^n. The pairs read (the Verlet list at r*, the pairs at r^n) hold every pair
+  // closer than the search radius re where the particles stand, so every pair that can meet within
+  // `distance` while each moves less than (re - distance)/2: a Courant number below 0.8 at re = 2.1 l0.
   const double ahead = at_predicted ? 0.0 : dt;
   const double factor = 0.5 * (1.0 + restitution_);
   const double shift = at_predicted ? dt : 0.0;

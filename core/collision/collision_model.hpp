@@ -17,9 +17,10 @@ class CollisionModel {
   // Adjusts the fluid velocities u* so that no pair comes closer than the model's distance on the
   // way from r^n to the predicted positions r* = r^n + dt u*. With `at_predicted` the particles
   // stand at r* (the PND step) and move by the velocity change times dt; otherwise they stand at r^n
-  // (the divergence step, which keeps r^n for its pressure) and nothing moves. It reads the Verlet
-  // list's pairs (NeighbourSearch::candidates): update_verlet_list() or build() where the particles
-  // stand first. Returns false where the model gave up with pairs still closing in (the run counts
+  // (the divergence step, which keeps r^n for its pressure) and nothing moves. It reads the pairs
+  // where the particles stand: at r* the Verlet list's (NeighbourSearch::candidates, after
+  // update_verlet_list(): the pairs at r* are taken after the collision's moves), at r^n those of
+  // the last build(). Returns false where the model gave up with pairs still closing in (the run counts
   // such steps, summary.json).
   virtual bool apply(Particles& particles, const NeighbourSearch& neighbours, double dt, bool at_predicted) = 0;
   // After the pressure correction, on u^{n+1} and r^{n+1} = r^n + dt u^{n+1}; `neighbours` is the

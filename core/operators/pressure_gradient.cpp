@@ -19,7 +19,8 @@ Vec3 moment_corrected(Eigen::Matrix3d moment, const Vec3& sum, int dimension, do
   return moment.inverse() * sum;
 }
 
-// Pmin_i and where it is: the least pressure over i and its pressure-carrying neighbours (eq. 16).
+// Pmin_i and where it is: the least pressure over i and its pressure-carrying neighbours (eq. 16),
+// i itself where no neighbour's is lower.
 void local_minimum(const Particles& particles, const NeighbourSearch& neighbours, double re,
                    std::vector<double>& pmin, std::vector<int>& argmin, ParticleShares& shares) {
   const long n = static_cast<long>(particles.size());
@@ -32,8 +33,11 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
       for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, re); ++k) {
         const int j = neighbours.neighbour(k);
         if (!particles.carries_pressure(j)) continue;
-        if (particles.pressure[j] < best) {
-          best = particles.pressure[j];
+        // A tie among neighbours (p = 0 at the free surface) goes to the lowest index, whatever the
+        // order of the pairs: eq. 18's partner term pushes away from it.
+        const double p_j = particles.pressure[j];
+        if (p_j < best || (p_j == best && where != static_cast<int>(i) && j < where)) {
+          best = p_j;
           where = j;
         }
       }

@@ -177,13 +177,13 @@ def write_mps_basic_input(folder, threads, end):
 # upper bound of what must come from DRAM: read its GB/s as "how far from streaming".
 # Q: B builds (pair requests) a step; S searches a step; P listed pairs a particle (within the
 # largest radius); V Verlet pairs a particle; pairs(re) = P (re / re_max)^d, the pairs within a
-# smaller radius (uniform density); I CG iterations a step; rows = unknowns a particle (fluid and
-# wall, dummies have none); at_r_star: pressure at the predicted positions (two builds a step).
+# smaller radius (uniform density): an operator at re reads only those (its class of the row,
+# NeighbourSearch::end(i, re)); I CG iterations a step; rows = unknowns a particle (fluid and wall,
+# dummies have none); at_r_star: pressure at the predicted positions (two builds a step).
 # ---------------------------------------------------------------------------------------------
-def weight_store(q, re):
-    """A radius's weights stored anew (first request after a build): each pair within re reads its
-    index and the neighbour's position and writes an 8-byte weight."""
-    return q.pairs(re) * (4 + 24 + 8)
+def stored_weights(q):
+    """Each build stores, for each distinct radius, the weights of the pairs within it (8 B each)."""
+    return sum(q.pairs(re) * 8 for re in q.distinct_radii)
 
 
 PHASE_MODEL = {
@@ -192,8 +192,9 @@ PHASE_MODEL = {
         lambda q: q.B * 48,
         # each build: the filter reads every Verlet pair's index and its neighbour's position
         lambda q: q.B * q.V * (4 + 24),
-        # each build: writes the listed pairs' indices, begin/end (8 + 8 B) and the radius ends (4 B each)
-        lambda q: q.B * (q.P * 4 + 16 + 4 * (q.radii_count - 1)),
+        # each build: writes the listed pairs' indices, begin/end (8 + 8 B), the radius ends (4 B each)
+        # and the weights within each radius
+        lambda q: q.B * (q.P * 4 + 16 + 4 * (q.radii_count - 1) + stored_weights(q)),
         # each search: binning reads position, writes cell-ordered positions (24), cell slots (4 + 8),
         # and the search positions (24)
         lambda q: q.S * (24 + 24 + 12 + 24),
@@ -203,38 +204,32 @@ PHASE_MODEL = {
         lambda q: (q.B - 1) * (48 + 72 + 24),
     ],
     "explicit_terms": [
-        # the Laplacian's weights, stale after the build
-        lambda q: weight_store(q, q.re_lap),
-        # viscous Laplacian: every listed pair's index, the weight and neighbour velocity of those within re;
-        # reads velocity, writes the acceleration (24 + 24)
-        lambda q: q.P * 4 + q.pairs(q.re_lap) * (8 + 24) + 48,
+        # viscous Laplacian: the index, weight and neighbour velocity of the pairs within re; reads
+        # velocity, writes the acceleration (24 + 24)
+        lambda q: q.pairs(q.re_lap) * (4 + 8 + 24) + 48,
         # a = nu a + g (24 + 24), u* = u + dt a (24 + 24 + 24)
         lambda q: 48 + 72,
     ],
     "collision": [
-        # every listed pair's index and neighbour position (24; velocity only for the few close pairs);
-        # reads position and velocity, writes velocity and position
-        lambda q: q.P * (4 + 24) + 96,
-        # at r*: the pairs refreshed after the moves (index and position read, index written)
-        lambda q: (q.B - 1) * q.P * (4 + 24 + 4),
+        # each pair's index, neighbour position and velocity (48): the Verlet list's at r*, the listed
+        # pairs at r^n; reads position and velocity, writes velocity and position
+        lambda q: (q.V if q.at_r_star else q.P) * (4 + 48) + 96,
         # the NaN checks of velocity and position, the fastest speed (24 each)
         lambda q: 72,
     ],
     "pressure_assembly": [
-        # the number density's weights, and the Laplacian's when the pairs moved since explicit_terms
-        lambda q: weight_store(q, q.re_nd) + (weight_store(q, q.re_lap) if q.at_r_star and q.re_lap != q.re_nd else 0),
-        # number density: every listed pair's index, the weights within re; writes n (8)
-        lambda q: q.P * 4 + q.pairs(q.re_nd) * 8 + 8,
+        # number density: the index and weight of the pairs within re; writes n (8)
+        lambda q: q.pairs(q.re_nd) * (4 + 8) + 8,
         # free surface (pnd_beta): reads n, writes the flag (8 + 1)
         lambda q: 9,
-        # lambda (corrected): every listed pair's index, weight and neighbour position within re; writes lambda
-        lambda q: q.P * 4 + q.pairs(q.re_lap) * (8 + 24) + 8,
+        # lambda (corrected): the index, weight and neighbour velocity within re; writes lambda
+        lambda q: q.pairs(q.re_lap) * (4 + 8 + 24) + 8,
         # source: reads n and velocity, writes the source (8 + 24 + 8)
         lambda q: 40,
-        # matrix: every listed pair's index, weight, neighbour position (hydrostatic moment) and row
-        # number (4) within re, one entry (4 + 8) written each; per row: lambda, source, position read,
-        # right-hand side and warm-start pressure written
-        lambda q: q.P * 4 + q.pairs(q.re_lap) * (8 + 24 + 4 + 12) + q.rows * (8 + 8 + 24 + 8 + 16),
+        # matrix: twice (count, fill) the index and row number (4 + 4) within re, once the weight (8),
+        # one entry (4 + 8) written each; per row: lambda, source, position read, right-hand side and
+        # warm-start pressure written
+        lambda q: q.pairs(q.re_lap) * (2 * 8 + 8 + 12) + q.rows * (8 + 8 + 24 + 8 + 16),
     ],
     "pressure_solve": [
         # per CG iteration: the matrix read three times (product and the two Gauss-Seidel sweeps of
@@ -244,11 +239,11 @@ PHASE_MODEL = {
         lambda q: q.I * q.rows * (3 * (q.pairs(q.re_lap) + 1) * (12 + 8) + 10 * 8),
     ],
     "correction": [
-        # the gradient's weights when its radius is none of those already stored this step
-        lambda q: weight_store(q, q.re_grad) if q.re_grad not in (q.re_nd, q.re_lap) else 0,
-        # gradient: every listed pair's index, weight, neighbour position and pressure within re;
-        # reads position and pressure, writes the acceleration
-        lambda q: q.P * 4 + q.pairs(q.re_grad) * (8 + 24 + 8) + 24 + 8 + 24,
+        # least pressure (eq. 16/18): the index and neighbour pressure within re
+        lambda q: q.pairs(q.re_grad) * (4 + 8),
+        # gradient: the index, weight, neighbour position and pressure within re; reads position and
+        # pressure, writes the acceleration
+        lambda q: q.pairs(q.re_grad) * (4 + 8 + 24 + 8) + 24 + 8 + 24,
         # u += dt a (24 + 48), r = r0 + dt u (24 + 24 + 24, r0 the start position at r*)
         lambda q: 72 + 72,
         # the NaN checks, the fastest speed and the lost-particle check (24 each)
@@ -272,7 +267,8 @@ class ModelInputs:
         self.rows = (particles["fluid"] + particles["wall"]) / particles["total"]
         self.re_nd, self.re_grad, self.re_lap = summary["reference"]["re_m"]
         self.re_max = max(self.re_nd, self.re_grad, self.re_lap)
-        self.radii_count = len({self.re_nd, self.re_grad, self.re_lap})
+        self.distinct_radii = sorted({self.re_nd, self.re_grad, self.re_lap})
+        self.radii_count = len(self.distinct_radii)
         self.dimension = summary["dimension"]
         self.at_r_star = self.B > 1.5
 

@@ -1,7 +1,7 @@
 """Issue 7 checks of the mps command on the coarse dam break (cases/dam_break_2d/case_small.json):
 - a dt above the Courant bound is warned about on stderr and in summary.json "warnings", a small
   one is not;
-- time.adaptive keeps the Courant number at its target (within the 5 % that the speed can grow
+- time.adaptive keeps the Courant number at its target (within the 10 % that the speed can grow
   beyond next_dt()'s estimate in one step) and writes frames at the output times exactly;
 - output.fields writes only the arrays asked for; a field name that does not exist exits 2.
 
@@ -55,7 +55,9 @@ done, summary, out = run("adaptive", "time.end=0.3", "time.output_interval=0.05"
                          f'time.adaptive={{"courant": {target}, "max_dt": 0.004}}')
 check(done.returncode == 0, f"the adaptive run completes: {done.stderr!r}")
 if summary:
-    check(summary["max_courant"] <= 1.05 * target, f"max Courant {summary['max_courant']} above {target}")
+    # The step's pressure gradient and collisions add speed that next_dt() cannot foresee: 4.7 % with eq. 18's
+    # least-pressure ties taken in cell order, 8.6 % with them taken by index (issue 27), 6.6 % with eq. 16.
+    check(summary["max_courant"] <= 1.10 * target, f"max Courant {summary['max_courant']} above {target}")
     # The last output time is 6 x 0.05 (= 0.30000000000000004 in doubles), as the frames are.
     check(summary["simulated_time_s"] == 6 * 0.05, f"the run ends at 6 x 0.05 s exactly: {summary['simulated_time_s']!r}")
 with open(os.path.join(out, "particles.pvd")) as f:
