@@ -10,6 +10,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(mps_core
   # model/: the particles and the case as plain values, the errors
   model/particles.cpp
+  model/cell_order.cpp
   # neighbours/: the cell-list neighbour search and its pair weights
   neighbours/neighbour_search.cpp
   # kernels/: weight functions w(r) and their lattice sums n0, lambda
@@ -40,7 +41,7 @@ add_library(mps_core
   probes/probes.cpp
   # stepping/: the time step, the catalogue of models, time-step limits
   stepping/catalogue.cpp stepping/gravity_ramp.cpp stepping/simulation.cpp
-  stepping/simulation_state.cpp stepping/time_step_limits.cpp)
+  stepping/simulation_state.cpp stepping/simulation_reorder.cpp stepping/time_step_limits.cpp)
 target_include_directories(mps_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mps_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                                PRIVATE ${CHOLMOD_LIBRARY})

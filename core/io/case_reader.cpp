@@ -262,6 +262,7 @@ void read_solver(JsonFields solver, SolverSpec& s) {
   s.relaxation = solver.number("relaxation", s.relaxation, 0.0, 1.0, true);
   s.compressibility = solver.number("compressibility", s.compressibility, 0.0, 1e-3);
   s.poisson_moment = solver.name("poisson_moment", s.poisson_moment, {"none", "hydrostatic"});
+  s.reorder_interval = solver.integer("reorder_interval", s.reorder_interval, 0, 1000000000);
   refuse_options_the_pressure_ignores(solver, s.pressure);
   s.gamma = solver.number("gamma", s.gamma, 0.0, 1.0);
   // Eq. 28 weighs the divergence by 1 - gamma: gamma = 1 would leave the density term alone.

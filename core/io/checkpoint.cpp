@@ -9,8 +9,8 @@ namespace {
 constexpr char kMagic[8] = {'M', 'P', 'S', 'C', 'K', 'P', 'T', '\0'};
 // Bump when the layout below changes: an older file is then refused, not misread.
 // 2: the statistics carry the adaptive time, dt and speed; 3: and the unconverged solves; 4: and
-// the unsettled collision steps
-constexpr std::uint32_t kVersion = 4;
+// the unsettled collision steps; 5: the particles' ids (their order, reordered by cell, is the run's)
+constexpr std::uint32_t kVersion = 5;
 
 void put_particles(BinaryRecordWriter& out, const Particles& p) {
   out.put<std::int32_t>(p.dimension);
@@ -20,6 +20,17 @@ void put_particles(BinaryRecordWriter& out, const Particles& p) {
   out.put_array(p.number_density);
   out.put_array(p.type);
   out.put_array(p.free_surface);
+  out.put_array(p.id);
+}
+
+// The ids must be 0 .. n-1, each once: the output and the probes look particles up by id.
+bool is_permutation_of_indices(const std::vector<std::int32_t>& id) {
+  std::vector<std::uint8_t> seen(id.size(), 0);
+  for (const std::int32_t i : id) {
+    if (i < 0 || static_cast<std::size_t>(i) >= id.size() || seen[static_cast<std::size_t>(i)]) return false;
+    seen[static_cast<std::size_t>(i)] = 1;
+  }
+  return true;
 }
 
 Particles get_particles(BinaryRecordReader& in) {
@@ -31,11 +42,13 @@ Particles get_particles(BinaryRecordReader& in) {
   p.number_density = in.get_array<double>();
   p.type = in.get_array<ParticleType>();
   p.free_surface = in.get_array<std::uint8_t>();
+  p.id = in.get_array<std::int32_t>();
   const std::size_t n = p.position.size();
   if (p.velocity.size() != n || p.pressure.size() != n || p.number_density.size() != n || p.type.size() != n ||
-      p.free_surface.size() != n) {
+      p.free_surface.size() != n || p.id.size() != n) {
     in.fail("the particle arrays differ in length");
   }
+  if (!is_permutation_of_indices(p.id)) in.fail("the particle ids are not 0 to n-1, each once");
   for (const ParticleType t : p.type) {
     if (static_cast<int>(t) > static_cast<int>(ParticleType::lost)) in.fail("a particle has an unknown type");
   }

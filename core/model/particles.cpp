@@ -1,6 +1,7 @@
 #include "model/particles.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace mps {
 
@@ -21,6 +22,12 @@ void Particles::add(const Vec3& x, const Vec3& u, ParticleType t) {
   number_density.push_back(0.0);
   type.push_back(t);
   free_surface.push_back(0);
+  id.push_back(static_cast<std::int32_t>(id.size()));
+}
+
+void Particles::number_in_scene_order() {
+  id.resize(size());
+  std::iota(id.begin(), id.end(), 0);
 }
 
 void Particles::shrink_to_fit() {
@@ -30,6 +37,7 @@ void Particles::shrink_to_fit() {
   number_density.shrink_to_fit();
   type.shrink_to_fit();
   free_surface.shrink_to_fit();
+  id.shrink_to_fit();
 }
 
 std::size_t Particles::count(ParticleType t) const {

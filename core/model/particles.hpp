@@ -23,8 +23,13 @@ struct Particles {
   std::vector<double> number_density;
   std::vector<ParticleType> type;
   std::vector<std::uint8_t> free_surface;  // 1 where the free-surface rule set p = 0
+  // The particle's index in the scene as built (add() numbers them; the Simulation reorders the
+  // particles by cell now and then, cell_order.hpp); frames are written in id order.
+  std::vector<std::int32_t> id;
 
   std::size_t size() const { return position.size(); }
+  // id = 0, 1, ...: the order as it stands is the scene's.
+  void number_in_scene_order();
   void add(const Vec3& x, const Vec3& u, ParticleType t);
   // Drops the spare capacity that adding one particle at a time leaves (up to as much again).
   void shrink_to_fit();

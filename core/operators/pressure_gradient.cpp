@@ -32,7 +32,10 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
       for (std::size_t k = neighbours.begin(i); k < neighbours.end(i); ++k) {
         const int j = neighbours.neighbour(k);
         if (!particles.carries_pressure(j) || !neighbours.within(particles.position, i, k, re)) continue;
-        if (particles.pressure[j] < best) {
+        // A tie (the free surface's many p = 0) goes to the lowest id, not to the first in the
+        // list, whose order changes when the particles are reordered (cell_order.hpp).
+        const bool tie = particles.pressure[j] == best && where != i && particles.id[j] < particles.id[where];
+        if (particles.pressure[j] < best || tie) {
           best = particles.pressure[j];
           where = j;
         }

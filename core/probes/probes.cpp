@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "model/cell_order.hpp"
 #include "model/errors.hpp"
 
 namespace mps {
@@ -67,6 +68,18 @@ ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particl
       }
     }
     probes_.push_back(std::move(probe));
+  }
+  scene_probes_ = probes_;
+}
+
+void ProbeSet::follow(const Particles& particles) {
+  const std::vector<std::int32_t> place = place_of_id(particles.id);
+  const auto now = [&](std::size_t scene_index) { return static_cast<std::size_t>(place.at(scene_index)); };
+  for (std::size_t p = 0; p < probes_.size(); ++p) {
+    probes_[p].nearest = now(scene_probes_[p].nearest);
+    for (std::size_t s = 0; s < probes_[p].face_samples.size(); ++s) {
+      probes_[p].face_samples[s] = now(scene_probes_[p].face_samples[s]);
+    }
   }
 }
 

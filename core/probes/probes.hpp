@@ -3,7 +3,8 @@
 // a flush-mounted sensor face sees: the face (a segment in 2D, a disc in 3D,
 // centred on the point, normal to the wall's normal) is sampled evenly and each
 // sample takes the pressure of its nearest wall particle, so each particle counts
-// with the share of the face it covers. Walls do not move: particles are chosen once.
+// with the share of the face it covers. Walls do not move: particles are chosen once, by their
+// index in the scene as built (Particles::id), and found again when the particles are reordered.
 #pragma once
 #include <string>
 #include <vector>
@@ -22,8 +23,12 @@ class ProbeSet {
   ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles, double reach);
   // Column names of probes.csv: each probe's name, and name_sensor for those with a radius.
   std::vector<std::string> columns() const;
+  // The probes' values; `particles` in the order of the last follow() (of the constructor's).
   std::vector<double> read(const Particles& particles) const;
   std::size_t size() const { return probes_.size(); }
+  // The particles were reordered (or restored in another order): find the probes' particles again
+  // by their ids.
+  void follow(const Particles& particles);
 
  private:
   struct Probe {
@@ -31,6 +36,8 @@ class ProbeSet {
     std::size_t nearest;
     std::vector<std::size_t> face_samples;  // the nearest wall particle of each face sample
   };
+  // In the scene's order (the constructor's particles, id = index), and in the current order.
+  std::vector<Probe> scene_probes_;
   std::vector<Probe> probes_;
 };
 

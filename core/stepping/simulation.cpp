@@ -47,6 +47,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
       probes_(spec.probes, particles_, std::sqrt(spec.dimension) * spec.l0),
       courant_limit_(blow_up_courant_limit(spec)) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
+  particles_.number_in_scene_order();
   use_default_loop_schedule();
   const int d = spec_.dimension;
   const double l0 = spec_.l0;
@@ -83,6 +84,8 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   // The pairs of a step's searches (at r^n and r*) and of the next steps come from one Verlet list
   // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
   neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
+  // The reordering's cells are the search's (side re_max, from the domain's corner, rows along x).
+  reorder_grid_ = cell_grid(domain_min_, domain_max_, re_max, d);
   // Every operator reads w at one of these radii: the search stores it once per pair.
   neighbours_.cache_weights(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
@@ -287,7 +290,8 @@ void Simulation::check_finite(const char* field, const std::vector<Value>& value
   }
   if (first == n) return;
   std::ostringstream why;
-  why << "NaN or Inf in field '" << field << "' of particle " << first << " after " << phase;
+  // Named by its index in the scene as built, as the frames number it (the particles may be reordered).
+  why << "NaN or Inf in field '" << field << "' of particle " << particles_.id[first] << " after " << phase;
   fail(why.str());
 }
 
@@ -297,6 +301,7 @@ void Simulation::step(double step_dt) {
   const long n = static_cast<long>(particles_.size());
   {
     PhaseTimer::Scope scope(timer_, "neighbours");
+    if (reorders_now()) reorder_by_cell();
     neighbours_.build(particles_.position, particles_.type);
   }
   {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/case_spec.hpp"
+#include "model/cell_order.hpp"
 #include "neighbours/neighbour_search.hpp"
 #include "operators/operator_scale.hpp"
 #include "parallel/particle_shares.hpp"
@@ -126,6 +127,10 @@ class Simulation {
   void restore(const SimulationState& state);
 
  private:
+  // Whether the step about to start reorders the particles by cell (solver.reorder_interval), and
+  // the reordering (simulation_reorder.cpp).
+  bool reorders_now() const;
+  void reorder_by_cell();
   void compute_number_density();
   void predict_velocity(double dt);
   // g at the step's start: the case's gravity, ramped in over physics.gravity_ramp_time (gravity_ramp.hpp).
@@ -149,6 +154,9 @@ class Simulation {
   PhaseTimer timer_;
   RunStatistics stats_;
   Vec3 domain_min_, domain_max_;
+  CellGrid reorder_grid_;  // of the neighbour search's radius over its domain box
+  // Scratch of one step, written before they are read in every step: a reordering, which comes
+  // first in a step, leaves them alone.
   std::vector<Vec3> start_position_;  // r^n while the formulation works at r*
   std::vector<Vec3> work_;            // viscous Laplacian, then pressure acceleration
   std::vector<double> lambda_;

@@ -41,6 +41,8 @@ void Simulation::restore(const SimulationState& s) {
   });
   if (carriers != s.model_fields.size()) mismatch("fields of a model this case does not use");
   particles_ = s.particles;
+  if (particles_.id.size() != particles_.size()) particles_.number_in_scene_order();  // a state put together by hand
+  probes_.follow(particles_);  // the state's order may be another than the one before
   stats_ = s.statistics;
   timer_.restore(s.phase_seconds);
   // The Verlet list is of the positions before: the next step searches anew. Its pairs are those

@@ -38,15 +38,19 @@ vtkSmartPointer<vtkPolyData> mpsParticlePolyData(const mps::Particles& particles
   offsets->SetNumberOfTuples(n + 1);
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   connectivity->SetNumberOfTuples(n);
+  // Point id[i] is particle i: the points come in the scene's order whatever order the run keeps
+  // them in (it reorders them by cell, cell_order.hpp), so frames compare point by point.
+  const bool numbered = particles.id.size() == particles.size();
   for (vtkIdType i = 0; i < n; ++i) {
+    const vtkIdType o = numbered ? static_cast<vtkIdType>(particles.id[i]) : i;
     const auto& x = particles.position[i];
     const auto& u = particles.velocity[i];
-    points->SetPoint(i, x[0], x[1], x[2]);
-    velocity->SetTuple3(i, u[0], u[1], u[2]);
-    pressure->SetValue(i, particles.pressure[i]);
-    density->SetValue(i, particles.number_density[i]);
-    type->SetValue(i, static_cast<unsigned char>(particles.type[i]));
-    surface->SetValue(i, particles.free_surface[i]);
+    points->SetPoint(o, x[0], x[1], x[2]);
+    velocity->SetTuple3(o, u[0], u[1], u[2]);
+    pressure->SetValue(o, particles.pressure[i]);
+    density->SetValue(o, particles.number_density[i]);
+    type->SetValue(o, static_cast<unsigned char>(particles.type[i]));
+    surface->SetValue(o, particles.free_surface[i]);
     offsets->SetValue(i, i);
     connectivity->SetValue(i, i);
   }
