@@ -168,3 +168,27 @@ add_test(NAME integration.standalone_clone
   COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/standalone_clone_check.py ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:mps> $<TARGET_FILE:ParaView::pvpython>)
 set_tests_properties(integration.standalone_clone PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 900)
+
+# Issue 27: the particles reordered by cell every K steps give the run that never reorders, to the
+# round-off of summing in another order: probes.csv and the last frame (in the scene's order), each
+# column or array within TOLERANCE of its largest magnitude. With Jacobi CG the solve is the same
+# arithmetic in another order: measured 3e-12 at most (hydrostatic to 0.3 s, velocity of still water;
+# case_small paper-divergence to 0.1 s: 6e-15), 1e-10 asserted. The two-level preconditioner's
+# Gauss-Seidel sweeps follow the rows, so reordering changes the preconditioner and the solution
+# within the solve's tolerance (1e-8 relative residual): measured 3e-9 (the floor probe), 1e-7 asserted.
+add_test(NAME integration.reorder_hydrostatic_matches_scene_order
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reorder_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/hydrostatic/case.json ${MPS_TEST_OUTPUT}/reorder_hydrostatic 7 1e-10 --set time.end=0.3)
+add_test(NAME integration.reorder_dam_break_small_jacobi_matches_scene_order
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reorder_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/reorder_dam_break_small_jacobi 5 1e-10
+          --preset paper-divergence --set time.end=0.1 --set probes.0.position=[0.6,0]
+          --set solver.linear_solver.preconditioner=jacobi)
+add_test(NAME integration.reorder_dam_break_small_two_level_matches_scene_order
+  COMMAND ${MPS_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reorder_check.py $<TARGET_FILE:mps>
+          ${MPS_CASES}/dam_break_2d/case_small.json ${MPS_TEST_OUTPUT}/reorder_dam_break_small_two_level 5 1e-7
+          --preset paper-divergence --set time.end=0.1 --set probes.0.position=[0.6,0])
+set_tests_properties(integration.reorder_hydrostatic_matches_scene_order
+                     integration.reorder_dam_break_small_jacobi_matches_scene_order
+                     integration.reorder_dam_break_small_two_level_matches_scene_order
+  PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
