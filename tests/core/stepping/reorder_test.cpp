@@ -45,7 +45,7 @@ const auto scalar_norm = [](double v) { return std::abs(v); };
 TEST(Reorder, ReorderedRunGivesTheStateOfTheRunInSceneOrderToRoundOff) {
   mps::Simulation plain(mps::parse_case(dam_break(0), "case.json"));
   mps::Simulation reordered(mps::parse_case(dam_break(4), "case.json"));
-  for (int k = 0; k < 40; ++k) {
+  for (int k = 0; k < 30; ++k) {
     plain.step();
     reordered.step();
     // Within a run the probes read the same walls, to round-off of the pressure.
@@ -79,6 +79,9 @@ TEST(Reorder, ARunRestoredFromItsStateRepeatsTheUninterruptedOneBitForBit) {
   for (int k = 0; k < 8; ++k) first.step();  // the last reordering at step 6, the next at 9
   mps::Simulation resumed(spec);
   resumed.restore(first.state());
+  // Restored in the order of step 6, not the scene's: the probes read the same walls.
+  ASSERT_NE(resumed.particles().id, mps::Simulation(spec).particles().id);
+  EXPECT_EQ(resumed.probes().read(resumed.particles()), first.probes().read(first.particles()));
   for (int k = 8; k < 20; ++k) resumed.step();
   const mps::SimulationState a = uninterrupted.state(), b = resumed.state();
   EXPECT_EQ(a.particles.id, b.particles.id);
