@@ -115,8 +115,8 @@ struct SolverSpec {
   double sound_speed = 20.0;
   RadiiSpec radii;
   LinearSolverSpec linear_solver;
-  // Every this many steps the particles are sorted by cell for locality (cell_order.hpp), at the
-  // start of steps 0, K, 2K, ...; 0: never. Results change by round-off only.
+  // Every this many steps the particles are sorted by cell for locality (cell_order.hpp): the scene
+  // as built, then before steps K, 2K, ...; 0: never. Results change by round-off only.
   int reorder_interval = 50;
 };
 

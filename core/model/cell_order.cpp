@@ -21,23 +21,10 @@ void cell_coordinates(const CellGrid& grid, const Vec3& x, long c[3]) {
   }
 }
 
-// The bits of v spread out to every second (2D) or third (3D) place.
-std::uint64_t spread_bits(std::uint64_t v, int dimension) {
-  std::uint64_t out = 0;
-  const int bits = dimension == 3 ? 21 : 32;
-  for (int b = 0; b < bits; ++b) out |= ((v >> b) & 1u) << (b * dimension);
-  return out;
-}
-
-std::uint64_t cell_key(const CellGrid& grid, const Vec3& x, CellCurve curve) {
+std::uint64_t cell_key(const CellGrid& grid, const Vec3& x) {
   long c[3];
   cell_coordinates(grid, x, c);
-  if (curve == CellCurve::row_major) {
-    return static_cast<std::uint64_t>((c[2] * grid.cells[1] + c[1]) * grid.cells[0] + c[0]);
-  }
-  std::uint64_t key = 0;
-  for (int a = 0; a < grid.dimension; ++a) key |= spread_bits(static_cast<std::uint64_t>(c[a]), grid.dimension) << a;
-  return key;
+  return static_cast<std::uint64_t>((c[2] * grid.cells[1] + c[1]) * grid.cells[0] + c[0]);
 }
 
 }  // namespace
@@ -53,7 +40,7 @@ CellGrid cell_grid(const Vec3& min, const Vec3& max, double side, int dimension)
   return grid;
 }
 
-std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid& grid, CellCurve curve) {
+std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid& grid) {
   const long n = static_cast<long>(particles.size());
   // (key, current index): sorting the pairs breaks ties by index, so the sort is stable.
   std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(static_cast<std::size_t>(n));
@@ -61,7 +48,7 @@ std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid&
   for (long i = 0; i < n; ++i) {
     const bool lost = particles.type[i] == ParticleType::lost;
     const std::uint64_t key =
-        lost ? std::numeric_limits<std::uint64_t>::max() : cell_key(grid, particles.position[i], curve);
+        lost ? std::numeric_limits<std::uint64_t>::max() : cell_key(grid, particles.position[i]);
     keyed[i] = {key, static_cast<std::int32_t>(i)};
   }
   std::sort(keyed.begin(), keyed.end());

@@ -23,14 +23,11 @@ struct CellGrid {
 // The grid of side `side` over the box [min, max] (the neighbour search's domain box).
 CellGrid cell_grid(const Vec3& min, const Vec3& max, double side, int dimension);
 
-// How the cells follow each other: rows along x, then y, then z (the neighbour search's own
-// numbering), or the Morton (Z-order) curve, which keeps blocks of cells together.
-enum class CellCurve { row_major, morton };
-
-// order[k]: the particle (current index) that goes to place k. Sorted by the key of its cell on
-// `curve`, ties in current order; lost particles (whose positions may lie outside the grid) last.
-std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid& grid,
-                                     CellCurve curve = CellCurve::row_major);
+// order[k]: the particle (current index) that goes to place k. Sorted by cell, the cells in rows
+// along x, then y, then z (with cells of side l0, the lattice's order; Morton order, which keeps
+// blocks of cells together, made the pressure solve slower: simulation.cpp), ties in current order;
+// lost particles (whose positions may lie outside the grid) last.
+std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid& grid);
 
 // values[k] becomes values[order[k]] (values of another length, e.g. a field not yet sized, stay).
 template <typename T>

@@ -84,8 +84,15 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   // The pairs of a step's searches (at r^n and r*) and of the next steps come from one Verlet list
   // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
   neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
-  // The reordering's cells are the search's (side re_max, from the domain's corner, rows along x).
-  reorder_grid_ = cell_grid(domain_min_, domain_max_, re_max, d);
+  // The reordering's cells are of side l0, in rows along x, then y, then z: the lattice's order, as
+  // the scene was built, restored as the flow mixes it. Measured on the 3D dam break (l0 0.0145 m,
+  // 303,843 particles, two-level CG, 1 thread, 5 steps): the pressure solve took 0.92x the time of
+  // the scene's order on these cells, 1.47x on cells of the search radius (a Gauss-Seidel sweep runs
+  // through the rows in order, and the rows of one cell depend on one another), 1.47x in Morton order.
+  // The cells' faces at whole multiples of l0, halfway between lattice points ((i + 1/2) l0), so that a
+  // particle moving a little about its point stays in its cell.
+  const Vec3 lattice_corner = (domain_min_ / l0).array().floor().matrix() * l0;
+  reorder_grid_ = cell_grid(lattice_corner, domain_max_, l0, d);
   // Every operator reads w at one of these radii: the search stores it once per pair.
   neighbours_.cache_weights(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
@@ -93,6 +100,8 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
       throw InputError(spec_.name + ": geometry.domain: particles of the geometry lie outside the domain box");
     }
   }
+  // In cell order from the start when the run reorders (step 0 then needs no search of its own).
+  if (spec_.solver.reorder_interval > 0) reorder_by_cell();
   // The initial state's number density and surface, so that frame 0 shows them.
   neighbours_.build(particles_.position, particles_.type);
   compute_number_density();

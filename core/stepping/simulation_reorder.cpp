@@ -2,8 +2,6 @@
 // locality (cell_order.hpp). Every step's sums then run in another order, so a run that reorders
 // gives the results of one that does not to round-off, not bit for bit; it repeats itself bit for
 // bit (the order depends only on the state and the step count, and checkpoints save it).
-#include <cstdlib>
-#include <cstring>
 #include <utility>
 
 #include "model/carried_fields.hpp"
@@ -11,11 +9,12 @@
 
 namespace mps {
 
-// At steps 0, K, 2K, ... (counted from the run's start, so that a resumed run reorders where the
-// uninterrupted one did); K = solver.reorder_interval, 0: never.
+// Before steps K, 2K, ... (counted from the run's start, so that a resumed run reorders where the
+// uninterrupted one did; the constructor puts the scene in cell order); K = solver.reorder_interval,
+// 0: never.
 bool Simulation::reorders_now() const {
   const long interval = spec_.solver.reorder_interval;
-  return interval > 0 && stats_.steps % interval == 0;
+  return interval > 0 && stats_.steps > 0 && stats_.steps % interval == 0;
 }
 
 // Everything indexed by particle that lives from one step to the next moves with the particles:
@@ -24,9 +23,7 @@ bool Simulation::reorders_now() const {
 // every step (simulation.hpp; the models' own arrays, the pressure rows). The Verlet list is of the
 // old order: the next build() searches anew.
 void Simulation::reorder_by_cell() {
-  const char* curve_name = std::getenv("MPS_REORDER_CURVE");  // TEMPORARY: for the measurement
-  const CellCurve curve = curve_name && std::strcmp(curve_name, "morton") == 0 ? CellCurve::morton : CellCurve::row_major;
-  const std::vector<std::int32_t> order = cell_order(particles_, reorder_grid_, curve);
+  const std::vector<std::int32_t> order = cell_order(particles_, reorder_grid_);
   permute(particles_, order);
   for_each_model(models_, [&](const char*, auto* model) {
     auto* carrier = dynamic_cast<CarriesFields*>(model);

@@ -79,29 +79,6 @@ TEST_P(CellOrder, SortsByRowMajorCellWithTiesInCurrentOrderAndLostParticlesLast)
   }
 }
 
-TEST_P(CellOrder, MortonOrderIsAPermutationThatKeepsEachCellTogether) {
-  const int d = GetParam();
-  const mps::Particles p = scattered(d, 11);
-  const mps::CellGrid g = grid_of(d);
-  const std::vector<std::int32_t> order = mps::cell_order(p, g, mps::CellCurve::morton);
-  ASSERT_TRUE(is_permutation_of_indices(order, p.size()));
-  // Each cell's particles come in one run, in their current order.
-  std::vector<long> seen_cells;
-  long last_cell = -2;
-  std::size_t last_index = 0;
-  for (const std::int32_t i : order) {
-    const long cell = p.type[i] == mps::ParticleType::lost ? -1 : row_major_cell(g, p.position[i]);
-    if (cell != last_cell) {
-      ASSERT_EQ(std::count(seen_cells.begin(), seen_cells.end(), cell), 0) << "cell " << cell << " in two runs";
-      seen_cells.push_back(cell);
-    } else {
-      ASSERT_LT(last_index, static_cast<std::size_t>(i));
-    }
-    last_cell = cell;
-    last_index = static_cast<std::size_t>(i);
-  }
-}
-
 TEST_P(CellOrder, PermuteCarriesEveryFieldAndIdMapsBack) {
   const int d = GetParam();
   const mps::Particles before = scattered(d, 3);
@@ -119,8 +96,9 @@ TEST_P(CellOrder, PermuteCarriesEveryFieldAndIdMapsBack) {
     EXPECT_EQ(p.type[k], before.type[from]);
     EXPECT_EQ(p.free_surface[k], before.free_surface[from]);
   }
-  // Twice reordered: the particle of scene index s is at place_of_id(id)[s], with all its values.
-  mps::permute(p, mps::cell_order(p, grid_of(d), mps::CellCurve::morton));
+  // Twice reordered (on a grid of another side): the particle of scene index s is at
+  // place_of_id(id)[s], with all its values.
+  mps::permute(p, mps::cell_order(p, mps::cell_grid(mps::Vec3::Zero(), mps::Vec3(1.0, 0.5, 0.5), 0.03, d)));
   const std::vector<std::int32_t> place = mps::place_of_id(p.id);
   for (std::size_t s = 0; s < before.size(); ++s) {
     const std::size_t now = place[s];

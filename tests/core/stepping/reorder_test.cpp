@@ -74,15 +74,15 @@ TEST(Reorder, ReorderedRunGivesTheStateOfTheRunInSceneOrderToRoundOff) {
 TEST(Reorder, ARunRestoredFromItsStateRepeatsTheUninterruptedOneBitForBit) {
   const mps::CaseSpec spec = mps::parse_case(dam_break(3), "case.json");
   mps::Simulation uninterrupted(spec);
-  for (int k = 0; k < 20; ++k) uninterrupted.step();
+  for (int k = 0; k < 40; ++k) uninterrupted.step();
   mps::Simulation first(spec);
-  for (int k = 0; k < 8; ++k) first.step();  // the last reordering at step 6, the next at 9
+  for (int k = 0; k < 32; ++k) first.step();  // the last reordering at step 30, the next at 33
   mps::Simulation resumed(spec);
   resumed.restore(first.state());
-  // Restored in the order of step 6, not the scene's: the probes read the same walls.
+  // Restored in the order of step 30, not the one of a new run: the probes read the same walls.
   ASSERT_NE(resumed.particles().id, mps::Simulation(spec).particles().id);
   EXPECT_EQ(resumed.probes().read(resumed.particles()), first.probes().read(first.particles()));
-  for (int k = 8; k < 20; ++k) resumed.step();
+  for (int k = 32; k < 40; ++k) resumed.step();
   const mps::SimulationState a = uninterrupted.state(), b = resumed.state();
   EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_EQ(a.particles.position, b.particles.position);
