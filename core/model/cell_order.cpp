@@ -24,7 +24,7 @@ void cell_coordinates(const CellGrid& grid, const Vec3& x, long c[3]) {
 std::uint64_t cell_key(const CellGrid& grid, const Vec3& x) {
   long c[3];
   cell_coordinates(grid, x, c);
-  return static_cast<std::uint64_t>((c[2] * grid.cells[1] + c[1]) * grid.cells[0] + c[0]);
+  return static_cast<std::uint64_t>((c[0] * grid.cells[1] + c[1]) * grid.cells[2] + c[2]);
 }
 
 }  // namespace

@@ -23,10 +23,10 @@ struct CellGrid {
 // The grid of side `side` over the box [min, max] (the neighbour search's domain box).
 CellGrid cell_grid(const Vec3& min, const Vec3& max, double side, int dimension);
 
-// order[k]: the particle (current index) that goes to place k. Sorted by cell, the cells in rows
-// along x, then y, then z (with cells of side l0, the lattice's order; Morton order, which keeps
-// blocks of cells together, made the pressure solve slower: simulation.cpp), ties in current order;
-// lost particles (whose positions may lie outside the grid) last.
+// order[k]: the particle (current index) that goes to place k. Sorted by cell, the cells by x, then
+// y, then z, the last axis the fastest (columns along the vertical: the order in which the scene
+// builder lists its lattice points), ties in current order; lost particles (whose positions may lie
+// outside the grid) last. Other orders measured slower (simulation.cpp).
 std::vector<std::int32_t> cell_order(const Particles& particles, const CellGrid& grid);
 
 // values[k] becomes values[order[k]] (values of another length, e.g. a field not yet sized, stay).

@@ -84,11 +84,14 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   // The pairs of a step's searches (at r^n and r*) and of the next steps come from one Verlet list
   // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
   neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
-  // The reordering's cells are of side l0, in rows along x, then y, then z: the lattice's order, as
-  // the scene was built, restored as the flow mixes it. Measured on the 3D dam break (l0 0.0145 m,
-  // 303,843 particles, two-level CG, 1 thread, 5 steps): the pressure solve took 0.92x the time of
-  // the scene's order on these cells, 1.47x on cells of the search radius (a Gauss-Seidel sweep runs
-  // through the rows in order, and the rows of one cell depend on one another), 1.47x in Morton order.
+  // The reordering's cells are of side l0, by x, then y, then z, the vertical fastest: the order in
+  // which the scene builder lists the lattice (so the first reordering leaves a lattice scene as it
+  // is), restored as the flow mixes it. Other orders measured slower, on the 3D dam break (l0 0.0145 m,
+  // 303,843 particles, two-level CG, 1 thread, 5 steps) against the scene's: the pressure solve took
+  // 1.47x its time with cells of the search radius in rows along x (its Gauss-Seidel sweeps run
+  // through the rows in order, and the rows of one cell depend on one another), 1.47x with cells of
+  // side l0 in Morton order; on the 2D dam break (case.json, paper-divergence, to 0.3 s) rows of l0
+  // along x took 1.05x the time of columns.
   // The cells' faces at whole multiples of l0, halfway between lattice points ((i + 1/2) l0), so that a
   // particle moving a little about its point stays in its cell.
   const Vec3 lattice_corner = (domain_min_ / l0).array().floor().matrix() * l0;

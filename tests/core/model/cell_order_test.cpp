@@ -44,10 +44,10 @@ mps::CellGrid grid_of(int dimension) {
   return mps::cell_grid(mps::Vec3::Zero(), mps::Vec3(1.0, 0.5, 0.5), 0.07, dimension);
 }
 
-long row_major_cell(const mps::CellGrid& g, const mps::Vec3& x) {
+long column_cell(const mps::CellGrid& g, const mps::Vec3& x) {
   long c[3] = {0, 0, 0};
   for (int a = 0; a < g.dimension; ++a) c[a] = std::min(g.cells[a] - 1, static_cast<long>(std::floor(x[a] / g.side)));
-  return (c[2] * g.cells[1] + c[1]) * g.cells[0] + c[0];
+  return (c[0] * g.cells[1] + c[1]) * g.cells[2] + c[2];
 }
 
 bool is_permutation_of_indices(const std::vector<std::int32_t>& order, std::size_t n) {
@@ -62,7 +62,7 @@ bool is_permutation_of_indices(const std::vector<std::int32_t>& order, std::size
 
 class CellOrder : public ::testing::TestWithParam<int> {};
 
-TEST_P(CellOrder, SortsByRowMajorCellWithTiesInCurrentOrderAndLostParticlesLast) {
+TEST_P(CellOrder, SortsByCellInColumnsWithTiesInCurrentOrderAndLostParticlesLast) {
   const int d = GetParam();
   const mps::Particles p = scattered(d, 7);
   const mps::CellGrid g = grid_of(d);
@@ -72,8 +72,8 @@ TEST_P(CellOrder, SortsByRowMajorCellWithTiesInCurrentOrderAndLostParticlesLast)
     const std::size_t a = order[k - 1], b = order[k];
     const bool lost_a = p.type[a] == mps::ParticleType::lost, lost_b = p.type[b] == mps::ParticleType::lost;
     ASSERT_FALSE(lost_a && !lost_b) << "a lost particle before one that is not, at " << k;
-    const long cell_a = lost_a ? -1 : row_major_cell(g, p.position[a]);
-    const long cell_b = lost_b ? -1 : row_major_cell(g, p.position[b]);
+    const long cell_a = lost_a ? -1 : column_cell(g, p.position[a]);
+    const long cell_b = lost_b ? -1 : column_cell(g, p.position[b]);
     if (!lost_a && !lost_b) ASSERT_LE(cell_a, cell_b) << "at " << k;
     if (lost_a == lost_b && cell_a == cell_b) ASSERT_LT(a, b) << "a tie out of its current order at " << k;
   }
