@@ -84,6 +84,18 @@ TEST(CaseReader, ReadsTheGravityRampTimeAndRefusesANegativeOne) {
       << message;
 }
 
+TEST(CaseReader, ReadsTheReorderIntervalAndRefusesANegativeOne) {
+  auto c = minimal_case();
+  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 50);  // default
+  c["solver"]["reorder_interval"] = 0;
+  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 0);  // never
+  c["solver"]["reorder_interval"] = -1;
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find("case.json: solver.reorder_interval: -1 is out of range (allowed 0 to 1000000000)"),
+            std::string::npos)
+      << message;
+}
+
 TEST(CaseReader, RefusesVectorsOfTheWrongDimension) {
   auto c = minimal_case();
   c["geometry"]["fluid_boxes"][0]["min"] = {0, 0, 0};
