@@ -116,8 +116,10 @@ struct SolverSpec {
   RadiiSpec radii;
   LinearSolverSpec linear_solver;
   // Every this many steps the particles are sorted by cell for locality (cell_order.hpp): the scene
-  // as built, then before steps K, 2K, ...; 0: never. Results change by round-off only.
-  int reorder_interval = 50;
+  // as built, then before steps K, 2K, ...; 0: never. Results change by round-off only. Off by
+  // default: 50 gained 2-9 % on the 2D dam break to 1.5 s, but the round-off it brings flipped three
+  // marginal integration checks (docs/performance.md, "Particles reordered by cell").
+  int reorder_interval = 0;
 };
 
 struct PhysicsSpec {

@@ -86,9 +86,9 @@ TEST(CaseReader, ReadsTheGravityRampTimeAndRefusesANegativeOne) {
 
 TEST(CaseReader, ReadsTheReorderIntervalAndRefusesANegativeOne) {
   auto c = minimal_case();
-  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 50);  // default
-  c["solver"]["reorder_interval"] = 0;
-  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 0);  // never
+  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 0);  // default: never
+  c["solver"]["reorder_interval"] = 50;
+  EXPECT_EQ(mps::parse_case(c, "case.json").solver.reorder_interval, 50);
   c["solver"]["reorder_interval"] = -1;
   const std::string message = error_of(c);
   EXPECT_NE(message.find("case.json: solver.reorder_interval: -1 is out of range (allowed 0 to 1000000000)"),
