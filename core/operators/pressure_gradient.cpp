@@ -33,10 +33,12 @@ void local_minimum(const Particles& particles, const NeighbourSearch& neighbours
       for (std::size_t k = neighbours.begin(i); k < neighbours.end(i, re); ++k) {
         const int j = neighbours.neighbour(k);
         if (!particles.carries_pressure(j)) continue;
-        // A tie among neighbours (p = 0 at the free surface) goes to the lowest index, whatever the
-        // order of the pairs: eq. 18's partner term pushes away from it.
+        // A tie among neighbours (the free surface's many p = 0) goes to the lowest id, whatever the
+        // order of the pairs (which reordering changes: cell_order.hpp): eq. 18's partner term pushes
+        // away from it.
         const double p_j = particles.pressure[j];
-        if (p_j < best || (p_j == best && where != static_cast<int>(i) && j < where)) {
+        const bool tie = p_j == best && where != static_cast<int>(i) && particles.id[j] < particles.id[where];
+        if (p_j < best || tie) {
           best = p_j;
           where = j;
         }

@@ -47,6 +47,7 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
       probes_(spec.probes, particles_, std::sqrt(spec.dimension) * spec.l0),
       courant_limit_(blow_up_courant_limit(spec)) {
   particles_.shrink_to_fit();  // the scene builders add particles one at a time
+  particles_.number_in_scene_order();
   use_default_loop_schedule();
   const int d = spec_.dimension;
   const double l0 = spec_.l0;
@@ -83,6 +84,18 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
   // The pairs of a step's searches (at r^n and r*) and of the next steps come from one Verlet list
   // reaching kVerletSkin l0 beyond re_max (neighbour_search.hpp).
   neighbours_.configure(domain_min_, domain_max_, re_max, d, kVerletSkin * l0);
+  // The reordering's cells are of side l0, by x, then y, then z, the vertical fastest: the order in
+  // which the scene builder lists the lattice (so the first reordering leaves a lattice scene as it
+  // is), restored as the flow mixes it. Other orders measured slower, on the 3D dam break (l0 0.0145 m,
+  // 303,843 particles, two-level CG, 1 thread, 5 steps) against the scene's: the pressure solve took
+  // 1.47x its time with cells of the search radius in rows along x (its Gauss-Seidel sweeps run
+  // through the rows in order, and the rows of one cell depend on one another), 1.47x with cells of
+  // side l0 in Morton order; on the 2D dam break (case.json, paper-divergence, to 0.3 s) rows of l0
+  // along x took 1.05x the time of columns.
+  // The cells' faces at whole multiples of l0, halfway between lattice points ((i + 1/2) l0), so that a
+  // particle moving a little about its point stays in its cell.
+  const Vec3 lattice_corner = (domain_min_ / l0).array().floor().matrix() * l0;
+  reorder_grid_ = cell_grid(lattice_corner, domain_max_, l0, d);
   // Every operator reads w at one of these radii: the search stores it once per pair.
   neighbours_.use_radii(*models_.kernel, {scales_.number_density.re, scales_.gradient.re, scales_.laplacian.re});
   for (const auto& x : particles_.position) {
@@ -90,6 +103,8 @@ Simulation::Simulation(const CaseSpec& spec, Particles particles)
       throw InputError(spec_.name + ": geometry.domain: particles of the geometry lie outside the domain box");
     }
   }
+  // In cell order from the start when the run reorders (step 0 then needs no search of its own).
+  if (spec_.solver.reorder_interval > 0) reorder_by_cell();
   // The initial state's number density and surface, so that frame 0 shows them.
   neighbours_.build(particles_.position, particles_.type);
   compute_number_density();
@@ -287,7 +302,8 @@ void Simulation::check_finite(const char* field, const std::vector<Value>& value
   }
   if (first == n) return;
   std::ostringstream why;
-  why << "NaN or Inf in field '" << field << "' of particle " << first << " after " << phase;
+  // Named by its index in the scene as built, as the frames number it (the particles may be reordered).
+  why << "NaN or Inf in field '" << field << "' of particle " << particles_.id[first] << " after " << phase;
   fail(why.str());
 }
 
@@ -297,6 +313,7 @@ void Simulation::step(double step_dt) {
   const long n = static_cast<long>(particles_.size());
   {
     PhaseTimer::Scope scope(timer_, "neighbours");
+    if (reorders_now()) reorder_by_cell();
     neighbours_.build(particles_.position, particles_.type);
   }
   {
