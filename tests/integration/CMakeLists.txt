@@ -5,7 +5,8 @@ set(MPS_CASES "${PROJECT_SOURCE_DIR}/cases")
 # The floor probe against rho g (H - y) at the wall particle it reads, l0/2 below the floor (rho g H alone
 # is 1.7 % low in 2D, 4.2 % in 3D). Measured: 2D -0.1 to +3.9 % over ten round-off realisations (time.dt x
 # (1 +- 1e-7, 2e-7), the builds before and after issue 27's pair order: the 2 s leave a slosh of +-20 % in
-# the probe, and its mean over the last 0.5 s scatters that much), so 5 % asserted; 3D -3.6 % (the STL tank of
+# the probe, and its mean over the last 0.5 s scatters that much), so 5 % asserted (a gradient 3 % strong
+# still passes it: hydrostatic_2d_preset_accurate below is the sharp check); 3D -3.6 % (the STL tank of
 # tests/geometry -4.1 %): in 3D the first wall layer's solved pressure is the floor's, rho g H within 0.4 %,
 # not the hydrostatic value l0/2 lower, so 2 % fails on the solver's 3D wall rows (H/l0 = 12), not on the
 # probe; 5 % asserted until those rows are mended.
