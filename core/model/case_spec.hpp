@@ -117,8 +117,8 @@ struct SolverSpec {
   LinearSolverSpec linear_solver;
   // Every this many steps the particles are sorted by cell for locality (cell_order.hpp): the scene
   // as built, then before steps K, 2K, ...; 0: never. Results change by round-off only. Off by
-  // default: 50 gained 2-9 % on the 2D dam break to 1.5 s, but the round-off it brings flipped three
-  // marginal integration checks (docs/performance.md, "Particles reordered by cell").
+  // default: on the 2D dam break, which fits in the cache, 50 gained nothing measurable
+  // (docs/performance.md, "Particles reordered by cell").
   int reorder_interval = 0;
 };
 

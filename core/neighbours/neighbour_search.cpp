@@ -87,9 +87,9 @@ long NeighbourSearch::cell_of(const Vec3& x) const {
   return (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
 }
 
-// visit(j, r^2, near) for the candidates in cell order, which within a cell is index order; near: r^2
-// below (radius + skin)^2 and j not i, a coin toss to the branch predictor, left to visit to use without a branch. The cells of side
-// radius are scanned as far as radius + skin reaches: in each row of cells (along x), the run of
+// visit(j, r^2, near) for the candidates in cell order, which within a cell is index order; near:
+// r^2 below (radius + skin)^2 and j not i, a coin toss to the branch predictor, left to visit to use
+// without a branch. The cells of side radius are scanned as far as radius + skin reaches: in each row of cells (along x), the run of
 // cells that the circle (sphere) of radius + skin around x_i meets, found with a margin far above
 // rounding (the exact test is the candidate's r^2).
 template <typename Visit>
@@ -268,8 +268,9 @@ void NeighbourSearch::size_pairs() {
 }
 
 // A new Verlet list: the pairs closer than radius + skin at `position`, of the particles not lost,
-// each particle's by index (found in cell order, then sorted); and in the same pass the pairs closer than radius (the list build() gives), from the same squared distances
-// the filter would compute (filter_row), so that a build() that searches reads no pair twice.
+// each particle's by index (found in cell order, then sorted); and in the same pass the pairs
+// closer than radius (the list build() gives), from the same squared distances the filter would
+// compute (filter_row), so that a build() that searches reads no pair twice.
 // False where some region of either list was too small (their used then says what each needs).
 bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
   const long n = static_cast<long>(position.size());

@@ -24,8 +24,7 @@
 // (weights): every operator of a step reads the same w, so the kernel is evaluated once per
 // pair and radius.
 // It stores no distances (8 bytes a pair less, issue 7): an operator that needs r_ij
-// computes it (pair_distance, the search's own number), and one that only asks whether a
-// pair is closer than its re (within) needs none when re is one of the radii.
+// computes it (pair_distance, the search's own number).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -91,9 +90,6 @@ class NeighbourSearch {
   // The end of particle i's pairs closer than re: re one of use_radii()'s, or radius() or more.
   std::size_t end(std::size_t i, double re) const;
   int neighbour(std::size_t k) const { return index_[k]; }
-  // Whether pair k of particle i is closer than re at `position` (those of the last build()): every
-  // listed pair is closer than radius(), and one of use_radii()'s needs no distance.
-  bool within(const std::vector<Vec3>& position, std::size_t i, std::size_t k, double re) const;
   // kernel.weight(r_ij, re) of the pairs closer than re (k < end(i, re)), looked up once per
   // operator (PairWeights below).
   PairWeights weights(const Kernel& kernel, double re) const;
@@ -174,15 +170,6 @@ class NeighbourSearch {
 // squared norm the search compared, so bit for bit the distance the search tested.
 inline double pair_distance(const std::vector<Vec3>& position, std::size_t i, int j) {
   return (position[j] - position[i]).norm();
-}
-
-inline bool NeighbourSearch::within(const std::vector<Vec3>& position, std::size_t i, std::size_t k,
-                                    double re) const {
-  if (re >= radius_) return true;
-  for (std::size_t s = 0; s < inner_radius_.size(); ++s) {
-    if (inner_radius_[s] == re) return k < pairs_.begin[i] + inner_end_[s][i];
-  }
-  return pair_distance(position, i, index_[k]) < re;
 }
 
 // kernel.weight(r_ij, re) of pair k of particle i at `position` (those of the last build()): the

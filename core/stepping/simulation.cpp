@@ -347,8 +347,8 @@ void Simulation::step(double step_dt) {
     collision_speed = fastest_fluid_speed();
   }
   if (at_predicted) {
-    // The pairs at r* from the Verlet list of the step's start unless the move to r* took a
-    // particle half the skin from it (one build a step more, none for the collision's moves).
+    // The pairs at r*, after the collision's moves: from the Verlet list of the step's start unless
+    // the move took a particle half the skin from it.
     PhaseTimer::Scope scope(timer_, "neighbours");
     neighbours_.build(particles_.position, particles_.type);
   }

@@ -112,9 +112,15 @@ void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l
     kept.build(p.position, p.type);
     fresh.build(p.position, p.type);
     expect_same_pairs(kept, fresh, p, kernel, radii);
-    if (move % 3 == 2) {  // the collision step reads the Verlet list where the particles stand
-      kept.update_verlet_list(p.position, p.type);
-      expect_candidates_hold_the_pairs(kept.candidates(), fresh, p);
+    if (move % 3 == 2) {
+      // The collision step reads the Verlet list where the particles stand (r*): the jet moved on by
+      // more than the skin less what it may have moved since the search, on copies of the lists.
+      mps::Particles at_r_star = p;
+      at_r_star.position[jet].x() += 0.3 * kL0;
+      mps::NeighbourSearch verlet = kept, search = fresh;
+      verlet.update_verlet_list(at_r_star.position, at_r_star.type);
+      search.build(at_r_star.position, at_r_star.type);
+      expect_candidates_hold_the_pairs(verlet.candidates(), search, at_r_star);
     }
   }
   EXPECT_EQ(fresh.searches(), fresh.builds());

@@ -41,8 +41,8 @@ TEST_P(WallPressureTest, HydrostaticContinuesTheFluidsFieldIntoTheWall) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != mps::ParticleType::wall) continue;
     bool has_fluid = false;
-    for (std::size_t k = block.neighbours.begin(i); k < block.neighbours.end(i); ++k) {
-      has_fluid |= p.is_fluid(block.neighbours.neighbour(k)) && block.neighbours.within(p.position, i, k, re * l0);
+    for (std::size_t k = block.neighbours.begin(i); k < block.neighbours.end(i, re * l0); ++k) {
+      has_fluid |= p.is_fluid(block.neighbours.neighbour(k));
     }
     const double expected = has_fluid ? rho * g * (surface - p.position[i][up]) : 0.0;
     EXPECT_NEAR(p.pressure[i], expected, 1e-9 * rho * g * surface) << "wall particle " << i;
