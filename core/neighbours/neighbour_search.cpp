@@ -18,6 +18,12 @@ namespace {
 // stays small.
 constexpr std::size_t kBlocksPerThread = 32;
 
+// Whether a particle has pairs of its own. A dummy particle only fills its neighbours' sums (their
+// number density, the wall's normal): no operator sums over a dummy's own pairs (each reads the rows
+// of fluid or wall particles), so it has none, which saves the search, the weights and the memory of
+// a third of a scene with two dummy layers. A lost particle has none either.
+bool has_pairs(ParticleType t) { return t == ParticleType::fluid || t == ParticleType::wall; }
+
 // Inside a parallel region: fill_block(b) for every block of [0, blocks), in each thread's run of
 // blocks (shares) where the loops share statically, else taken one by one as threads finish.
 template <typename FillBlock>
@@ -272,7 +278,7 @@ void NeighbourSearch::size_pairs() {
 // closer than radius (the list build() gives), from the same squared distances the filter would
 // compute (filter_row), so that a build() that searches reads no pair twice.
 // False where some region of either list was too small (their used then says what each needs).
-bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
+bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) {
   const long n = static_cast<long>(position.size());
   const long blocks = static_cast<long>(verlet_.used.size());
   const bool in_runs = loops_share_statically();
@@ -288,7 +294,7 @@ bool NeighbourSearch::search_and_fill(const std::vector<Vec3>& position) {
       for (long i = n * t / blocks; i < n * (t + 1) / blocks; ++i) {
         verlet_.begin[i] = k;
         pairs_.begin[i] = pk;
-        if (particle_cell_[i] < 0) {
+        if (!has_pairs(type[i])) {
           no_pairs(i, pk);
         } else {
           auto& candidates = scratch.candidates;
@@ -340,11 +346,11 @@ void NeighbourSearch::search(const std::vector<Vec3>& position, const std::vecto
     verlet_.size(verlet_.used);
     resize_discarding(verlet_index_, verlet_.region.back());
   }
-  if (!search_and_fill(position)) {
+  if (!search_and_fill(position, type)) {
     verlet_.size(verlet_.used);
     resize_discarding(verlet_index_, verlet_.region.back());
     size_pairs();
-    search_and_fill(position);
+    search_and_fill(position, type);
   }
   release_binning();
   search_position_.resize(position.size());
@@ -428,7 +434,7 @@ std::size_t NeighbourSearch::finish_row(long i, int* index, double* distance, st
   return kept;
 }
 
-// A lost particle's row: empty at every radius. Returns k.
+// The row of a particle without pairs (has_pairs): empty at every radius. Returns k.
 std::size_t NeighbourSearch::no_pairs(long i, std::size_t k) {
   for (auto& ends : inner_end_) ends[i] = 0;
   return k;
@@ -488,7 +494,7 @@ void NeighbourSearch::build(const std::vector<Vec3>& position, const std::vector
     return;
   }
   const auto row = [&](long i, std::size_t k, std::size_t limit, RowScratch& scratch) {
-    if (type[i] == ParticleType::lost) return no_pairs(i, k);
+    if (!has_pairs(type[i])) return no_pairs(i, k);
     const int* const v = verlet_index_.data() + verlet_.begin[i];
     const std::size_t m = verlet_.end[i] - verlet_.begin[i];
     // Straight into the region where the whole Verlet row would fit, else by way of scratch.

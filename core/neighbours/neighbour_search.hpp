@@ -62,8 +62,9 @@ class NeighbourSearch {
   // The radii the operators read (none above radius()) and their kernel: from the next build() on,
   // each particle's pairs are kept by these radii (end(i, re)) and their weights stored (weights).
   void use_radii(const Kernel& kernel, const std::vector<double>& radii);
-  // The pairs closer than radius() at `position`, of the particles that are not lost: from the
-  // Verlet list while it holds them all, else from a new search (the same list either way).
+  // The pairs closer than radius() at `position`, of the particles that are not lost, in the rows of
+  // the fluid and wall particles (a dummy's and a lost particle's rows are empty): from the Verlet
+  // list while it holds them all, else from a new search (the same list either way).
   void build(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
   // The next build() searches anew (a restored checkpoint: other positions, other lost particles).
   void invalidate() { verlet_valid_ = false; }
@@ -119,7 +120,7 @@ class NeighbourSearch {
                          const int* v, std::size_t m, int* out, RowScratch& scratch);
   bool verlet_holds(const std::vector<Vec3>& position, const std::vector<ParticleType>& type) const;
   void search(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
-  bool search_and_fill(const std::vector<Vec3>& position);
+  bool search_and_fill(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
   std::size_t finish_row(long i, int* index, double* distance, std::size_t near, RowScratch& scratch);
   std::size_t no_pairs(long i, std::size_t k);
   void order_by_radii(long i, int* index, double* distance, std::size_t count, RowScratch& scratch);

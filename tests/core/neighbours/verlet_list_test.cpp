@@ -28,7 +28,10 @@ mps::Particles cloud(int dimension, int cells, std::mt19937& random) {
       for (int i = 0; i < cells; ++i) {
         const mps::Vec3 x((i + 0.5 * cells) * kL0 + jitter(random), (j + 0.5 * cells) * kL0 + jitter(random),
                           dimension == 3 ? (k + 0.5 * cells) * kL0 + jitter(random) : 0.0);
-        p.add(x, mps::Vec3::Zero(), (i + j) % 7 == 0 ? mps::ParticleType::wall : mps::ParticleType::fluid);
+        const mps::ParticleType type = (i + j) % 7 == 0   ? mps::ParticleType::wall
+                                       : (i + j) % 7 == 3 ? mps::ParticleType::dummy
+                                                          : mps::ParticleType::fluid;
+        p.add(x, mps::Vec3::Zero(), type);
       }
   return p;
 }
@@ -131,5 +134,36 @@ void moves_keep_the_pairs_of_a_search(int dimension, int cells, double re_over_l
 TEST(VerletList, TwoDimensionalMovesKeepThePairsOfASearchAtEachBuild) { moves_keep_the_pairs_of_a_search(2, 20, 2.1); }
 
 TEST(VerletList, ThreeDimensionalMovesKeepThePairsOfASearchAtEachBuild) { moves_keep_the_pairs_of_a_search(3, 8, 3.1); }
+
+// A dummy particle has no pairs of its own (no operator sums over them) but is in the rows of the
+// fluid and wall particles near it, at every radius.
+TEST(NeighbourRows, DummiesHaveNoRowsButAreNeighbours) {
+  std::mt19937 random(28);
+  const mps::Particles p = cloud(2, 12, random);
+  const mps::KernelKoshizuka kernel;
+  const double re = 2.1 * kL0;
+  mps::NeighbourSearch search;
+  search.configure(mps::Vec3::Zero(), mps::Vec3::Constant(24 * kL0), re, 2, 0.5 * kL0);
+  search.use_radii(kernel, {re, 0.75 * re});
+  search.build(p.position, p.type);
+  std::size_t dummies_listed = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] == mps::ParticleType::dummy) {
+      EXPECT_EQ(search.end(i), search.begin(i)) << "dummy " << i;
+      EXPECT_EQ(search.end(i, 0.75 * re), search.begin(i)) << "dummy " << i;
+      EXPECT_EQ(search.candidates().end(i), search.candidates().begin(i)) << "dummy " << i;
+      continue;
+    }
+    std::size_t near_dummies = 0;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      near_dummies += p.type[j] == mps::ParticleType::dummy && j != i && mps::pair_distance(p.position, i, j) < re;
+    }
+    std::size_t listed = 0;
+    for (std::size_t k = search.begin(i); k < search.end(i); ++k) listed += p.type[search.neighbour(k)] == mps::ParticleType::dummy;
+    EXPECT_EQ(listed, near_dummies) << "particle " << i;
+    dummies_listed += listed;
+  }
+  EXPECT_GT(dummies_listed, 0u);
+}
 
 }  // namespace
