@@ -2,10 +2,18 @@
 
 #include <omp.h>
 
+#include <Eigen/CholmodSupport>
 #include <algorithm>
 #include <utility>
 
 namespace mps {
+
+struct CoarseSolverByDomains::Supernodal {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> factor;
+};
+
+CoarseSolverByDomains::CoarseSolverByDomains() = default;
+CoarseSolverByDomains::~CoarseSolverByDomains() = default;
 
 namespace {
 // The slab of each unknown: T slabs of about n / T unknowns each across the axis of the longest
@@ -37,9 +45,13 @@ std::vector<int> slabs(const std::vector<Vec3>& point, int domains) {
 }
 }  // namespace
 
-void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains) {
+// Fronts whose factorisation (about s^3 flops for a separator of s) CHOLMOD's supernodal LLT does
+// faster than the domains' simplicial LDLT: the header's last paragraph.
+constexpr double kSupernodalFrontFlops = 3e7;
+
+bool CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains) {
   const int n = static_cast<int>(a.rows());
-  std::vector<int> slab = slabs(point, domains);
+  std::vector<int> slab = slabs(point, std::max(domains, 2));  // two slabs at least: the fronts' measure
   separator_.clear();
   for (int c = 0; c < n; ++c) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it) {
@@ -50,7 +62,9 @@ void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std:
     }
   }
   const double s = static_cast<double>(separator_.size());
-  if (s * s * s > 4.0 * static_cast<double>(n) * static_cast<double>(n)) {  // the header's last paragraph
+  if (s * s * s > kSupernodalFrontFlops) return false;
+  // One domain where asked for, or where the dense separator system would outweigh the sparse work.
+  if (domains < 2 || s * s * s > 4.0 * static_cast<double>(n) * static_cast<double>(n)) {
     separator_.clear();
     std::fill(slab.begin(), slab.end(), 0);
     domains = 1;
@@ -64,6 +78,7 @@ void CoarseSolverByDomains::cut(const Eigen::SparseMatrix<double>& a, const std:
     if (!in_separator[c]) domains_[slab[c]].order.push_back(c);
   }
   for (Domain& domain : domains_) domain.size = static_cast<int>(domain.order.size());
+  return true;
 }
 
 namespace {
@@ -145,7 +160,8 @@ bool CoarseSolverByDomains::factorize_domain(const Eigen::SparseMatrix<double>& 
 
 bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point,
                                       int domains) {
-  cut(a, point, domains);
+  if (!cut(a, point, domains)) return factorize_supernodal(a);
+  supernodal_.reset();
   const int count = domain_count();
   bool positive = true;
 #pragma omp parallel num_threads(count) reduction(&& : positive)
@@ -177,6 +193,18 @@ bool CoarseSolverByDomains::factorize(const Eigen::SparseMatrix<double>& a, cons
   return schur_.info() == Eigen::Success;
 }
 
+// All of A_c by CHOLMOD, which orders it (a factor analysed anew: the pattern changes every step).
+bool CoarseSolverByDomains::factorize_supernodal(const Eigen::SparseMatrix<double>& a) {
+  domains_.clear();
+  separator_.clear();
+  if (!supernodal_) {
+    supernodal_ = std::make_unique<Supernodal>();
+    supernodal_->factor.cholmod().print = 0;  // a failure is the preconditioner's to report
+  }
+  supernodal_->factor.compute(a);
+  return supernodal_->factor.info() == Eigen::Success;  // not positive definite: a failed LLT
+}
+
 void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x,
                                           TeamBarrier& barrier) const {
   const int threads = omp_get_num_threads(), t = omp_get_thread_num(), count = domain_count();
@@ -185,6 +213,13 @@ void CoarseSolverByDomains::solve_in_team(const std::vector<std::vector<double>>
     for (int u = 1; u < threads; ++u) sum += shares[u][c];
     return sum;
   };
+  if (supernodal_) {  // on the first thread; x is whole at the caller's next barrier
+    if (t != 0) return;
+    Eigen::VectorXd sum(x.size());
+    for (long c = 0; c < sum.size(); ++c) sum[c] = b(static_cast<int>(c));
+    x = supernodal_->factor.solve(sum);
+    return;
+  }
   for (int d = t; d < count; d += threads) {  // u_t = L_t^-1 b_t, and L_St u_t
     const Domain& domain = domains_[d];
     for (int k = 0; k < domain.size; ++k) domain.work[k] = b(domain.order[k]);

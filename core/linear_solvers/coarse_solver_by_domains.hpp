@@ -20,7 +20,17 @@
 // has s <= n^(2/3) and keeps its domains: on this 2-core machine two domains factorise 1.6-2.4x and
 // solve 1.5-2.5x faster than one on 3D blocks of 864 to 27,000 unknowns (build/bin/coarse_domains,
 // docs/performance.md, "Tools").
+// Large fronts go to CHOLMOD (issue 28: 3D at a million particles, where the coarse factorisation
+// had become a third of the run). A separator that halves the system has s unknowns (the cut above
+// for two slabs), and a sparse factorisation spends about s^3 flops on the dense fronts it leaves
+// (3D: s ~ n^(2/3), so n^2; 2D: s ~ n^(1/2)). Where s^3 > 3e7 the coarse system is factorised whole
+// by SuiteSparse CHOLMOD's supernodal LLT (its own fill-reducing ordering, METIS where AMD fills too
+// much, and dense blocks for the fronts) and solved on the team's first thread, on any team size: on
+// the 3D grid operators it took 0.33 s against 0.67 s for Eigen's simplicial LDLT at 20^3 (s = 400),
+// 2.2 s against 17 s at 30^3 (s = 900), and as much at 16^3 (s = 256, s^3 = 1.7e7). The 2D coarse
+// systems (s of 50-100) keep the domains, where Eigen's factorisation is 2-5 times faster.
 #pragma once
+#include <memory>
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -39,10 +49,15 @@ class CoarseSolverByDomains {
   bool factorize(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains);
   // x = A^-1 b, b the sum of `shares` (one vector per thread of the team), by every thread of the
   // enclosing team (any size: domain d goes to thread d mod T), which waits at `barrier`; x is whole
-  // when all threads return.
+  // when all threads return, or, factorised whole (supernodal), after the team's next barrier.
   void solve_in_team(const std::vector<std::vector<double>>& shares, Eigen::VectorXd& x, TeamBarrier& barrier) const;
   int separator_size() const { return static_cast<int>(separator_.size()); }
   int domain_count() const { return static_cast<int>(domains_.size()); }
+  // Whether the last factorize() took the whole system to CHOLMOD (the header's last paragraph).
+  bool supernodal() const { return supernodal_ != nullptr; }
+
+  CoarseSolverByDomains();
+  ~CoarseSolverByDomains();
 
  private:
   using Factor = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>;
@@ -55,12 +70,16 @@ class CoarseSolverByDomains {
     mutable Eigen::VectorXd work;                                  // u_t, then x_t, in factor order
     mutable Eigen::VectorXd separator_sum;                         // L_St u_t
   };
-  void cut(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains);
+  struct Supernodal;  // CHOLMOD's factor of all of A_c
+  // False where the fronts are large: the system goes to CHOLMOD whole.
+  bool cut(const Eigen::SparseMatrix<double>& a, const std::vector<Vec3>& point, int domains);
+  bool factorize_supernodal(const Eigen::SparseMatrix<double>& a);
   bool factorize_domain(const Eigen::SparseMatrix<double>& a, Domain& domain, std::vector<int>& local) const;
 
   std::vector<Domain> domains_;
   std::vector<int> separator_;  // S, increasing
   Eigen::LLT<Eigen::MatrixXd> schur_;
+  std::unique_ptr<Supernodal> supernodal_;  // set while the system is factorised whole
 };
 
 }  // namespace mps

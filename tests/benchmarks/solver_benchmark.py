@@ -1,6 +1,8 @@
 """Solver benchmark (issue 7): the 2D dam break (cases/dam_break_2d, presets paper-divergence and
 paper-original) at l0 = 0.012, 0.006, 0.003 m and a 3D dam break (cases/dam_break_3d) of about
-300,000 particles, each on 1 and 2 threads (OMP_NUM_THREADS). Prints a Markdown table: particles,
+300,000 particles, each on 1 and 2 threads (OMP_NUM_THREADS). Issue 28's 3D at scale: --l0-3d
+0.0235,0.0145,0.009 gives about 0.1, 0.3 and 1 million particles (--case-3d, --preset-3d for another
+3D case or preset). Prints a Markdown table: particles,
 particle-steps per second, time by phase (summary.json phases_s), linear-solver iterations, peak
 memory per particle, the speedup of 2 threads over 1 and the cost per particle-step relative to the
 coarsest run of the same preset and thread count. Not a test: it asserts nothing, and its numbers
@@ -17,7 +19,7 @@ speedup follows it (docs/performance.md, "The 2D dam break: speed and scaling").
 
 usage: /usr/bin/python3 tests/benchmarks/solver_benchmark.py [--mps build/bin/mps] [--end 0.2]
        [--l0 0.012,0.006,0.003] [--presets paper-divergence,paper-original] [--threads 1,2]
-       [--steps-3d 5] [--l0-3d 0.0145] [--no-3d] [--wait-policy passive] [--repeat 1] [--independent-pair] [--huge-pages]
+       [--steps-3d 5] [--l0-3d 0.0145[,...]] [--case-3d cases/dam_break_3d/case.json] [--preset-3d NAME] [--no-3d] [--no-2d] [--wait-policy passive] [--repeat 1] [--independent-pair] [--huge-pages]
        [--set solver.linear_solver.preconditioner=two_level_aggregation ...]
 """
 import argparse
@@ -32,9 +34,12 @@ parser.add_argument("--end", type=float, default=0.2, help="simulated seconds of
 parser.add_argument("--l0", default="0.012,0.006,0.003", help="2D spacings [m]")
 parser.add_argument("--presets", default="paper-divergence,paper-original")
 parser.add_argument("--threads", default="1,2")
-parser.add_argument("--l0-3d", type=float, default=0.0145, help="3D spacing: 0.0145 m gives about 300,000 particles")
+parser.add_argument("--l0-3d", default="0.0145", help="3D spacings [m]: 0.0145 m gives about 300,000 particles")
+parser.add_argument("--case-3d", default="cases/dam_break_3d/case.json")
+parser.add_argument("--preset-3d", default="", help="the 3D runs' preset (default: the case's own settings)")
 parser.add_argument("--steps-3d", type=int, default=5, help="steps of the 3D run")
 parser.add_argument("--no-3d", action="store_true")
+parser.add_argument("--no-2d", action="store_true")
 parser.add_argument("--repeat", type=int, default=1, help="runs of each configuration; the table gives the fastest")
 parser.add_argument("--huge-pages", action="store_true",
                     help="run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (malloc's memory in transparent huge pages)")
@@ -122,6 +127,12 @@ def baseline_rss():
     return rss
 
 
+def pairs_per_particle(summary):
+    """The last step's pairs and Verlet pairs per particle (summary.json neighbour_searches)."""
+    searches = summary.get("neighbour_searches", {})
+    return f"{searches.get('pairs_per_particle', 0.0):.0f} / {searches.get('verlet_pairs_per_particle', 0.0):.0f}"
+
+
 def span(values):
     """min-max of the measured values ("" where none was measured)."""
     known = [v for v in values if v is not None]
@@ -131,12 +142,12 @@ def span(values):
 
 
 runs = []
-for preset in args.presets.split(","):
+for preset in [] if args.no_2d else args.presets.split(","):
     for l0 in (float(x) for x in args.l0.split(",")):
         runs.append(("cases/dam_break_2d/case.json", preset, l0, DT_PER_L0 * l0, args.end))
 if not args.no_3d:
-    dt3 = DT_PER_L0 * args.l0_3d
-    runs.append(("cases/dam_break_3d/case.json", "", args.l0_3d, dt3, args.steps_3d * dt3))
+    for l0 in (float(x) for x in args.l0_3d.split(",")):
+        runs.append((args.case_3d, args.preset_3d, l0, DT_PER_L0 * l0, args.steps_3d * DT_PER_L0 * l0))
 
 base = baseline_rss()
 with open("/proc/loadavg") as f:
@@ -145,7 +156,7 @@ print(f"mps: {args.mps}; overrides: {' '.join(args.set) or '(none)'}; huge pages
       f"load average before: {load}; memory per particle = (peak RSS - {base / 2**20:.0f} MiB "
       f"of `mps list`) / particles\n")
 header = ["case", "preset", "l0 [m]", "threads", "particles", "steps", "particle-steps/s", "range of runs",
-          "cost vs coarsest", "speedup 2/1", "two 1-thread runs at once / one", "solver its mean / max", "solve [ms/step]", "bytes/particle",
+          "cost vs coarsest", "speedup 2/1", "two 1-thread runs at once / one", "solver its mean / max", "solve [ms/step]", "bytes/particle", "pairs / Verlet pairs per particle",
           "core round trip [ns]"] + \
          [f"{p} [s]" for p in PHASES]
 print("| " + " | ".join(header) + " |")
@@ -183,7 +194,7 @@ for case, preset, l0, dt, end in runs:
                  f"{min(rates):.3g}-{max(rates):.3g}", f"{cost / cost_of_coarsest[key]:.2f}", speedup, ceiling,
                  f"{its['mean']:.1f} / {its['max']}",
                  f"{1e3 * s['phases_s'].get('pressure_solve', 0.0) / max(s['steps'], 1):.2f}",
-                 f"{(rss - base) / n:.0f}", span(round_trips)] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
+                 f"{(rss - base) / n:.0f}", pairs_per_particle(s), span(round_trips)] + [f"{s['phases_s'].get(p, 0.0):.2f}" for p in PHASES]
         print("| " + " | ".join(cells) + " |", flush=True)
 with open("/proc/loadavg") as f:
     print(f"\nload average after: {' '.join(f.read().split()[:3])}")

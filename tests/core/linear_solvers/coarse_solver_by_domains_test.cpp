@@ -3,7 +3,8 @@
 // for the Dirichlet rows), cut into 1, 2 or 3 domains and solved by a team of 1 or 2 threads, it
 // gives Eigen's LDLT solution to rounding; the cut goes across the grid's long side (a separator of
 // one column of points; across a 3D block, a plane), a cut whose separator s has s^3 > 4 n^2 (three
-// slabs of a cube) falls back to one domain, and a matrix that is not positive definite is refused.
+// slabs of a cube) falls back to one domain, a 3D block whose halving separator s has s^3 > 3e7 goes
+// to CHOLMOD whole, and a matrix that is not positive definite is refused either way.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -84,6 +85,33 @@ TEST(CoarseSolverByDomains, a_3d_block_cut_in_two_keeps_its_domains_and_solves_e
 TEST(CoarseSolverByDomains, a_separator_with_a_cube_above_four_n_squared_falls_back_to_one_domain) {
   // Three slabs of a 12^3 block: two planes of 144, 288^3 = 2.4e7 > 4 x 1728^2 = 1.2e7.
   expect_one_exact_domain(grid(12, 12, 12, 0.05), 3, 2);
+}
+
+TEST(CoarseSolverByDomains, large_fronts_go_to_cholmod_whole_and_solve_exactly) {
+  const GridSystem g = grid(20, 20, 20, 0.05);  // halved by a plane of 400: 400^3 = 6.4e7
+  for (const int domains : {1, 2}) {
+    mps::CoarseSolverByDomains solver;
+    ASSERT_TRUE(solver.factorize(g.matrix, g.point, domains));
+    EXPECT_TRUE(solver.supernodal());
+    EXPECT_EQ(solver.domain_count(), 0);
+    EXPECT_LT(relative_error(g, solver, 1), 1e-12);
+    EXPECT_LT(relative_error(g, solver, 2), 1e-12);
+  }
+}
+
+TEST(CoarseSolverByDomains, smaller_fronts_keep_the_domains) {
+  const GridSystem g = grid(16, 16, 16, 0.05);  // a plane of 256: 256^3 = 1.7e7
+  mps::CoarseSolverByDomains solver;
+  ASSERT_TRUE(solver.factorize(g.matrix, g.point, 2));
+  EXPECT_FALSE(solver.supernodal());
+  EXPECT_EQ(solver.domain_count(), 2);
+}
+
+TEST(CoarseSolverByDomains, cholmod_refuses_a_matrix_that_is_not_positive_definite) {
+  GridSystem g = grid(20, 20, 20, 0.05);
+  g.matrix.coeffRef(5, 5) = -1.0;
+  mps::CoarseSolverByDomains solver;
+  EXPECT_FALSE(solver.factorize(g.matrix, g.point, 1));
 }
 
 TEST(CoarseSolverByDomains, a_matrix_that_is_not_positive_definite_is_refused) {
