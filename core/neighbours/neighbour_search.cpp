@@ -417,6 +417,30 @@ std::size_t NeighbourSearch::filter_row(const std::vector<Vec3>& position, const
   return finish_row(i, index, distance, near, scratch);
 }
 
+// The branch-free tests of filter_row and the square roots in packets, then r < re.
+std::size_t NeighbourSearch::pairs_within(const std::vector<Vec3>& position, const std::vector<ParticleType>& type,
+                                          std::size_t i, double re, int* index, double* distance) const {
+  const double r2max = radius_ * radius_, limit = re < radius_ ? re : radius_;
+  const Vec3 xi = position[i];
+  std::size_t near = 0;
+  for (std::size_t c = verlet_.begin[i]; c < verlet_.end[i]; ++c) {
+    const int j = verlet_index_[c];
+    const double r2 = (position[j] - xi).squaredNorm();  // filter_row's number (in 2D z adds 0)
+    index[near] = j;
+    distance[near] = r2;
+    near += static_cast<std::size_t>((type[j] != ParticleType::lost) & (r2 < r2max));
+  }
+  Eigen::Map<Eigen::ArrayXd> r(distance, static_cast<Eigen::Index>(near));
+  r = r.sqrt();
+  std::size_t kept = 0;
+  for (std::size_t a = 0; a < near; ++a) {
+    index[kept] = index[a];
+    distance[kept] = distance[a];
+    kept += static_cast<std::size_t>(distance[a] < limit);
+  }
+  return kept;
+}
+
 // Particle i's near pairs (index, r^2 in distance, r^2 < radius^2) to those with r < radius, r in
 // distance, ordered by the radii (order_by_radii): the square roots in packets (correctly rounded
 // either way); r^2 just below radius^2 with r rounded up to radius is rare, and dropped as the cell

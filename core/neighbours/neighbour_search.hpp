@@ -26,6 +26,7 @@
 // It stores no distances (8 bytes a pair less, issue 7): an operator that needs r_ij
 // computes it (pair_distance, the search's own number).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -82,6 +83,16 @@ class NeighbourSearch {
   void update_verlet_list(const std::vector<Vec3>& position, const std::vector<ParticleType>& type);
   // The Verlet list: the pairs closer than radius + skin at the last search, in no order of distance.
   PairRows candidates() const { return PairRows(verlet_.begin.data(), verlet_.end.data(), verlet_index_.data()); }
+  // Particle i's pairs closer than re at `position`, out of the Verlet list (which must hold there:
+  // update_verlet_list), by the tests of a build() on the same numbers (r^2 < radius^2, then r <
+  // radius, or r < re below it), in the order of the neighbour's index: their indices into `index`
+  // and distances into `distance`, each with room for verlet_row_size(i); returns how many. A phase
+  // that reads the pairs once takes them so, with no rows built (issue 27: the viscous term at r^n of
+  // a step whose pressure is at r*). The same pairs in that order whenever the list holds, so a run
+  // resumed from a checkpoint, which searches anew, sums them as the uninterrupted one did.
+  std::size_t pairs_within(const std::vector<Vec3>& position, const std::vector<ParticleType>& type, std::size_t i,
+                           double re, int* index, double* distance) const;
+  std::size_t verlet_row_size(std::size_t i) const { return verlet_.end[i] - verlet_.begin[i]; }
   // The pairs closer than radius() at the last build(), as rows (begin, end and neighbour below).
   PairRows rows() const { return PairRows(pairs_.begin.data(), pairs_.end.data(), index_.data()); }
   double radius() const { return radius_; }

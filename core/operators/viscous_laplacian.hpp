@@ -2,6 +2,7 @@
 // Wall and dummy particles take part with their velocity (zero for fixed walls): the
 // no-slip condition. The Poisson matrix always uses eq. 14 (poisson_pressure.hpp).
 #pragma once
+#include <utility>
 #include <vector>
 
 #include "kernels/kernel.hpp"
@@ -11,14 +12,20 @@
 
 namespace mps {
 
+// Where an operator takes its pairs: the rows of the last build(), or the Verlet list at the
+// particles' positions, with no rows built there (NeighbourSearch::for_each_pair_within).
+enum class PairSource { rows, verlet_list };
+
 class ViscousLaplacian {
  public:
   virtual ~ViscousLaplacian() = default;
   // Called once before the first apply, with the initial lattice's spacing.
   virtual void calibrate(const Kernel& kernel, double re, double l0, int dimension) = 0;
-  // laplacian_i = <lap u>_i for the fluid particles, zero elsewhere.
+  // laplacian_i = <lap u>_i for the fluid particles, zero elsewhere. The same pairs from either
+  // source; the sums run in another order (rows: by class of radius, then index; the Verlet list: by
+  // index), so the results agree to round-off.
   virtual void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-                     const OperatorScale& scale, std::vector<Vec3>& laplacian) const = 0;
+                     const OperatorScale& scale, PairSource source, std::vector<Vec3>& laplacian) const = 0;
 };
 
 // The pair-sum family: <lap u>_i = factor sum_j g(r_ij) (u_j - u_i), each model saying its g.
@@ -27,13 +34,17 @@ class PairSumLaplacian : public ViscousLaplacian {
   double factor() const { return factor_; }
 
  protected:
-  // The sum with g of pair k of particle i given by weight_of(i, k).
-  template <typename WeightOf>
+  // The sum with g of the pairs from `source`: row_weights(i, k) of pair k of particle i's row, or,
+  // from the Verlet list, list_weights(r, count, g) of the distances r of particle i's pairs.
+  template <typename RowWeights, typename ListWeights>
   void sum_pairs(const Particles& particles, const NeighbourSearch& neighbours, const OperatorScale& scale,
-                 WeightOf weight_of, std::vector<Vec3>& laplacian) const;
+                 PairSource source, RowWeights row_weights, ListWeights list_weights,
+                 std::vector<Vec3>& laplacian) const;
   double factor_ = 0.0;
   // The loop's thread shares, moved toward balance run by run (particle_shares.hpp).
   mutable ParticleShares shares_;
+  // Per thread: a particle's Verlet-list pairs, their indices and their r (then their g).
+  mutable std::vector<std::pair<std::vector<int>, std::vector<double>>> scratch_;
 };
 
 // Eq. 14, Koshizuka & Oka (1996): (2d/(lambda n0)) sum_j (u_j - u_i) w_ij, exact for
@@ -43,7 +54,7 @@ class LaplacianStandard final : public PairSumLaplacian {
   void calibrate(const Kernel& kernel, double re, double l0, int dimension) override;
   // g = w: the neighbour list's stored weights, read in the loop (no call per pair).
   void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-             const OperatorScale& scale, std::vector<Vec3>& laplacian) const override;
+             const OperatorScale& scale, PairSource source, std::vector<Vec3>& laplacian) const override;
 };
 
 // Laplacians whose raw lattice value of lap(x^2) is far from the exact 2 (EQUATIONS.md tables
@@ -53,7 +64,7 @@ class LatticeCalibratedLaplacian : public PairSumLaplacian {
  public:
   void calibrate(const Kernel& kernel, double re, double l0, int dimension) final;
   void apply(const Particles& particles, const NeighbourSearch& neighbours, const Kernel& kernel,
-             const OperatorScale& scale, std::vector<Vec3>& laplacian) const final;
+             const OperatorScale& scale, PairSource source, std::vector<Vec3>& laplacian) const final;
   // g(r) of the paper's sum (without its constant prefactor).
   virtual double pair_weight(const Kernel& kernel, double r, double re, int dimension) const = 0;
   // The paper's uncalibrated lap(x^2) on the lattice (the EQUATIONS.md tables); 2 is exact.

@@ -198,10 +198,10 @@ void Simulation::compute_number_density() {
 
 // Eq. 32, first half, with eq. 34's turbulent stress: u* = u^n + dt (nu <lap u>^n + g + (1/rho) div tau),
 // g taken at the step's start while physics.gravity_ramp_time lasts (gravity_ramp.hpp).
-void Simulation::predict_velocity(double dt) {
+void Simulation::predict_velocity(double dt, PairSource pairs) {
   {
     PhaseTimer::Scope scope(timer_, "model:laplacian");
-    models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, work_);
+    models_.laplacian->apply(particles_, neighbours_, *models_.kernel, scales_.laplacian, pairs, work_);
   }
   const double nu = spec_.physics.viscosity;
   const Vec3 g = gravity();
@@ -311,17 +311,25 @@ void Simulation::step(double step_dt) {
   const double dt = spec_.time.adaptive ? (step_dt > 0.0 ? step_dt : next_dt()) : spec_.time.dt;
   const double rho = spec_.physics.density;
   const long n = static_cast<long>(particles_.size());
+  const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
+  // The pairs at r^n: rows where the pressure is taken there or a turbulence model reads them; a
+  // step whose pressure is at r* reads them only for the viscous term, once, from the Verlet list
+  // (issue 27: one build a step less).
+  const PairSource pairs_at_start = at_predicted && !models_.turbulence ? PairSource::verlet_list : PairSource::rows;
   {
     PhaseTimer::Scope scope(timer_, "neighbours");
     if (reorders_now()) reorder_by_cell();
-    neighbours_.build(particles_.position, particles_.type);
+    if (pairs_at_start == PairSource::rows) {
+      neighbours_.build(particles_.position, particles_.type);
+    } else {
+      neighbours_.update_verlet_list(particles_.position, particles_.type);
+    }
   }
   {
     PhaseTimer::Scope scope(timer_, "explicit_terms");
-    predict_velocity(dt);
+    predict_velocity(dt, pairs_at_start);
   }
   check_finite("velocity", particles_.velocity, "the explicit terms");
-  const bool at_predicted = models_.pressure->evaluates_at_predicted_positions();
   if (at_predicted) {
     // r* = r^n + dt u* (EQUATIONS.md B, PND-based step 4), its pairs taken after the collision step's
     // moves below.

@@ -132,7 +132,7 @@ class Simulation {
   bool reorders_now() const;
   void reorder_by_cell();
   void compute_number_density();
-  void predict_velocity(double dt);
+  void predict_velocity(double dt, PairSource pairs);
   // g at the step's start: the case's gravity, ramped in over physics.gravity_ramp_time (gravity_ramp.hpp).
   Vec3 gravity() const;
   void mark_lost_particles();

@@ -1,6 +1,7 @@
 // The viscous Laplacians (eqs. 14, 20, 21) on a lattice: the raw lattice values of the
 // EQUATIONS.md tables, the calibrated operators exact to round-off on quadratic fields in 2D and 3D,
-// and on a randomly perturbed lattice an error that falls as the radius grows (with its table).
+// on a randomly perturbed lattice an error that falls as the radius grows (with its table), and the
+// same sums from the Verlet list as from the rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,7 +61,8 @@ std::vector<double> relative_errors(const Form& form, int d, double re, double j
   laplacian->calibrate(*kernel, re * block.l0, block.l0, d);  // on the unperturbed lattice
   const auto sums = mps::lattice_sums(*kernel, re * block.l0, block.l0, d);
   std::vector<mps::Vec3> lap;
-  laplacian->apply(block.particles, block.neighbours, *kernel, {re * block.l0, sums.n0, sums.lambda}, lap);
+  laplacian->apply(block.particles, block.neighbours, *kernel, {re * block.l0, sums.n0, sums.lambda},
+                   mps::PairSource::rows, lap);
   std::vector<double> errors;
   for (std::size_t i = 0; i < block.particles.size(); ++i) {
     if (!block.interior(i, re + 0.2)) continue;
@@ -134,6 +136,47 @@ TEST(LaplacianForms, ErrorOnAPerturbedLatticeFallsAsTheRadiusGrows) {
                     100 * mean, 100 * worst);
         EXPECT_LT(mean, previous_mean) << form.laplacian << " " << form.kernel << " " << d << "D re " << re;
         previous_mean = mean;
+      }
+    }
+  }
+}
+
+// From the Verlet list (PairSource::verlet_list) each form sums the pairs of the rows: bit for bit
+// where the operator's radius is the innermost class (the rows list it by index, as the Verlet list
+// does), to round-off where the rows put an inner class first (a sum of about 30 (2D) to 120 (3D)
+// terms of up to 1e2 times the result, in another order: 1e-12 is 1e2 above its rounding).
+TEST(LaplacianForms, TheVerletListGivesTheSumsOfTheRows) {
+  for (int d : {2, 3}) {
+    for (const Form& form : kForms) {
+      const double l0 = 0.01, inner = 2.1 * l0, outer = 3.1 * l0;
+      LatticeBlock block(d, d == 3 ? 10 : 20, 3.1);
+      std::mt19937 random(5);
+      std::uniform_real_distribution<double> offset(-0.1 * l0, 0.1 * l0);
+      for (std::size_t i = 0; i < block.particles.size(); ++i) {
+        for (int a = 0; a < d; ++a) block.particles.position[i][a] += offset(random);
+        block.particles.velocity[i] = mps::Vec3(offset(random), offset(random), d == 3 ? offset(random) : 0.0) / l0;
+      }
+      const auto kernel = mps::make_kernel(form.kernel, d);
+      mps::NeighbourSearch search;
+      search.configure(mps::Vec3::Constant(-l0), mps::Vec3::Constant((block.cells + 1) * l0), outer, d, 0.6 * l0);
+      search.use_radii(*kernel, {inner, outer});
+      search.build(block.particles.position, block.particles.type);
+      for (const double re : {inner, outer}) {
+        const auto laplacian = make_laplacian(form.laplacian);
+        laplacian->calibrate(*kernel, re, l0, d);
+        const auto sums = mps::lattice_sums(*kernel, re, l0, d);
+        std::vector<mps::Vec3> from_rows, from_list;
+        laplacian->apply(block.particles, search, *kernel, {re, sums.n0, sums.lambda}, mps::PairSource::rows, from_rows);
+        laplacian->apply(block.particles, search, *kernel, {re, sums.n0, sums.lambda}, mps::PairSource::verlet_list,
+                         from_list);
+        for (std::size_t i = 0; i < from_rows.size(); ++i) {
+          if (re == inner) {
+            ASSERT_EQ(from_rows[i], from_list[i]) << form.laplacian << " " << d << "D particle " << i;
+          } else {
+            ASSERT_LE((from_rows[i] - from_list[i]).norm(), 1e-12 * from_rows[i].norm())
+                << form.laplacian << " " << d << "D particle " << i;
+          }
+        }
       }
     }
   }

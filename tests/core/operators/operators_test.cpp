@@ -80,7 +80,7 @@ TEST_P(Operators, LaplacianIsWithinTwoPercentOnQuadraticFields) {
     std::vector<mps::Vec3> laplacian;
     mps::LaplacianStandard standard;
     standard.calibrate(block.kernel, re * block.l0, block.l0, dimension);
-    standard.apply(block.particles, block.neighbours, block.kernel, block.scale(re), laplacian);
+    standard.apply(block.particles, block.neighbours, block.kernel, block.scale(re), mps::PairSource::rows, laplacian);
     int checked = 0;
     for (std::size_t i = 0; i < block.particles.size(); ++i) {
       if (!block.interior(i, re)) continue;
