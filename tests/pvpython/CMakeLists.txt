@@ -28,8 +28,12 @@ add_test(NAME pv.case_script_renders
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/case_script_renders.py
           ${plugin} ${PROJECT_SOURCE_DIR}/cases/dam_break_2d/probe_in_pipeline.py
           ${MPS_TEST_OUTPUT}/pv_case_script_renders)
+find_program(GMSH_EXECUTABLE gmsh REQUIRED)
+add_test(NAME pv.ship_deck_pictures
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/with_display.sh $<TARGET_FILE:ParaView::pvpython> ${CMAKE_CURRENT_SOURCE_DIR}/ship_deck_pictures.py
+          $<TARGET_FILE:mps> ${GMSH_EXECUTABLE} ${MPS_TEST_OUTPUT}/pv_ship_deck_pictures)
 # One thread each: the machine is small and the tests compare bit for bit.
 set_tests_properties(pv.simulation_matches_mps_run pv.adaptive_time_step_matches_mps_run pv.earlier_time_reproduces_frame
   pv.bad_input_gives_empty_output pv.model_choices_follow_the_catalogue pv.particle_layers_match_mps_particles
-  pv.case_script_renders
+  pv.case_script_renders pv.ship_deck_pictures
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
