@@ -43,8 +43,8 @@ SMOOTHING_S = 0.02                # centred moving average of the pressure histo
 PLATEAU_S = (0.7, 1.0)            # window of the plateau mean [s]
 PRESSURE_RANGE_KPA = (0.0, 4.0)   # the colour scale of every picture: 0 to about rho g 0.4 m
 COLOUR_MAP = "Viridis (matplotlib)"  # ParaView's copy of matplotlib's viridis (the strip's colour bar)
-# The camera: from ahead of the bow, on the open side (y < 0) and above, looking at the deck.
-CAMERA = {"CameraPosition": [0.05, -1.3, 1.45], "CameraFocalPoint": [0.4, 0.15, 0.12],
+# The camera: from the open side (y < 0), above and a little ahead of the deckhouse, looking down on the deck.
+CAMERA = {"CameraPosition": [0.1, -1.35, 1.53], "CameraFocalPoint": [0.42, 0.15, 0.15],
           "CameraViewUp": [0.0, 0.0, 1.0], "CameraViewAngle": 30.0}
 
 
@@ -147,8 +147,6 @@ class DeckView:
         self.view.OrientationAxesVisibility = 0
         self.view.UseColorPaletteForBackground = 0
         self.view.Background = [1.0, 1.0, 1.0]
-        for name, value in CAMERA.items():
-            setattr(self.view, name, value)
         for wall in tank_walls():
             display = pv.Show(wall, self.view)
             display.ColorArrayName = ["POINTS", ""]
@@ -176,12 +174,14 @@ class DeckView:
         self.bar.ComponentTitle = ""
         self.bar.AddRangeLabels = 0
         self.bar.TitleColor = self.bar.LabelColor = [0.1, 0.1, 0.1]
-        self.bar.WindowLocation = "Upper Right Corner"
+        self.bar.WindowLocation = "Lower Right Corner"
         self.label = pv.Text()
         self.label_display = pv.Show(self.label, self.view)
         self.label_display.Color = [0.1, 0.1, 0.1]
         self.label_display.FontSize = 20
         self.label_display.WindowLocation = "Upper Left Corner"
+        for name, value in CAMERA.items():  # after the Show()s: the first one resets the camera
+            setattr(self.view, name, value)
 
     def times(self, wanted):
         """The frame times nearest each wanted time within the run (none past its last frame)."""
@@ -205,18 +205,23 @@ def frame_strip(scene, times, out):
         scene.save(t, path, labels=False)
         tiles.append(plt.imread(path))
         os.remove(path)
+    background = np.all(np.stack(tiles) > 0.99, axis=(0, 3))  # white in every tile: cropped away
+    rows, cols = np.nonzero(~background)
+    tiles = [tile[rows.min():rows.max() + 1, cols.min():cols.max() + 1] for tile in tiles]
     columns = (len(tiles) + 1) // 2
-    figure, axes = plt.subplots(2, columns, figsize=(4.2 * columns, 6.0), squeeze=False)
+    height, width = tiles[0].shape[:2]
+    figure, axes = plt.subplots(2, columns, figsize=(4.5 * columns, 2 * 4.5 * height / width + 1.0), squeeze=False)
+    figure.subplots_adjust(left=0.01, right=0.9, bottom=0.01, top=0.9, wspace=0.03, hspace=0.12)
     for ax, tile, t in zip(axes.flat, tiles, times):
         ax.imshow(tile)
         ax.set_title(f"t = {t:.2f} s", fontsize=11)
     for ax in axes.flat:
         ax.axis("off")
     bar = figure.colorbar(matplotlib.cm.ScalarMappable(matplotlib.colors.Normalize(*PRESSURE_RANGE_KPA),
-                                                       "viridis"), ax=axes, shrink=0.6, pad=0.01)
+                                                       "viridis"), cax=figure.add_axes([0.92, 0.2, 0.012, 0.6]))
     bar.set_label("pressure [kPa]")
     figure.suptitle("green water on the deck: water particles coloured by pressure", fontsize=12)
-    figure.savefig(os.path.join(out, "frame_strip.png"), dpi=100, bbox_inches="tight")
+    figure.savefig(os.path.join(out, "frame_strip.png"), dpi=100)
     plt.close(figure)
 
 
@@ -226,9 +231,9 @@ def main():
     parser.add_argument("--geometry", required=True, help="the hull and deckhouse as STL (gmsh ship_deck.geo -2)")
     parser.add_argument("--out", required=True, help="folder for the pictures and tables")
     parser.add_argument("--section", help="the 2D centreline section's run folder, for its pressures")
-    parser.add_argument("--times", type=float, nargs="+", default=[0.35, 0.45, 0.55, 0.7],
+    parser.add_argument("--times", type=float, nargs="+", default=[0.42, 0.5, 0.6, 0.85],
                         help="times of the deck views [s]")
-    parser.add_argument("--strip", type=float, nargs="+", default=[0.25, 0.35, 0.45, 0.55, 0.7, 0.9],
+    parser.add_argument("--strip", type=float, nargs="+", default=[0.3, 0.4, 0.45, 0.5, 0.6, 0.7, 0.85, 1.0],
                         help="times of the frame strip [s]")
     arguments = parser.parse_args()
     os.makedirs(arguments.out, exist_ok=True)
