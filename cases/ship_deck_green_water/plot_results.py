@@ -68,13 +68,13 @@ def plot_pressures(run, section, out):
     rows = []
     for ax, (name, p), section_name in zip(axes, probes.items(), list(section_probes) or [None] * len(probes)):
         smooth = moving_average(t, p, SMOOTHING_S)
-        ax.plot(t, p / 1e3, color="0.7", lw=0.6, label="3D raw")
+        ax.plot(t, p / 1e3, color="0.7", lw=0.6, label="3D, raw")
         ax.plot(t, smooth / 1e3, color="C0", lw=1.6, label=f"3D, {SMOOTHING_S * 1e3:.0f} ms moving average")
         if section_name:
             ax.plot(section_t, moving_average(section_t, section_probes[section_name], SMOOTHING_S) / 1e3,
                     "--", color="C3", lw=1.2, label="2D centreline section, same average")
         ax.set_ylabel("pressure [kPa]")
-        ax.set_title(f"deckhouse front, {name.split('_z')[-1]} m above the tank floor "
+        ax.set_title(f"deckhouse front, centreline, {name.split('_z')[-1]} m above the tank floor "
                      f"({float(name.split('_z')[-1]) - DECK_Z:.2f} m above the deck)", fontsize=10)
         ax.grid(alpha=0.3)
         plateau = (t >= PLATEAU_S[0]) & (t <= PLATEAU_S[1])
@@ -83,6 +83,8 @@ def plot_pressures(run, section, out):
                      "plateau_mean_kPa": p[plateau].mean() / 1e3 if plateau.any() else float("nan")})
     axes[0].legend(fontsize=8, loc="upper left")
     axes[-1].set_xlabel("time [s]")
+    figure.suptitle("3D: the probe's sensor face (probes.csv's NAME_sensor) where it has a sensor radius, else its "
+                    "nearest wall particle", fontsize=9)
     figure.tight_layout()
     figure.savefig(os.path.join(out, "deckhouse_pressure.png"), dpi=110)
     plt.close(figure)
