@@ -171,12 +171,12 @@ class DeckView:
         lut.ApplyPreset(COLOUR_MAP, True)
         lut.RescaleTransferFunction(*PRESSURE_RANGE_KPA)
         lut.AutomaticRescaleRangeMode = "Never"
-        self.bar = pv.GetScalarBar(lut, self.view)
-        self.bar.Title = "pressure [kPa]"
-        self.bar.ComponentTitle = ""
-        self.bar.AddRangeLabels = 0
-        self.bar.TitleColor = self.bar.LabelColor = [0.1, 0.1, 0.1]
-        self.bar.WindowLocation = "Lower Right Corner"
+        bar = pv.GetScalarBar(lut, self.view)
+        bar.Title = "pressure [kPa]"
+        bar.ComponentTitle = ""
+        bar.AddRangeLabels = 0
+        bar.TitleColor = bar.LabelColor = [0.1, 0.1, 0.1]
+        bar.WindowLocation = "Lower Right Corner"
         self.label = pv.Text()
         self.label_display = pv.Show(self.label, self.view)
         self.label_display.Color = [0.1, 0.1, 0.1]

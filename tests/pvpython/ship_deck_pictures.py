@@ -1,7 +1,8 @@
 """pv.ship_deck_pictures: cases/ship_deck_green_water/plot_results.py on a coarse, short run of the case
-(l0 0.04 m to 0.1 s) writes its plots and tables, and its deck view shows the water: a share of the
-pixels carries the pressure colour map's colours (the hull, deckhouse and tank are grey, the
-background white). Runs under `scripts/with_display.sh pvpython` (ParaView renders through X).
+(l0 0.04 m to 0.1 s) writes its plots and tables, and its deck view shows the water: over 1 % of the
+pixels carry the pressure colour map's colours (1.9 % with the water, 0.4 % without it: the colour bar;
+the hull, deckhouse and tank are grey, the background white). Runs under `scripts/with_display.sh
+pvpython` (ParaView renders through X).
 
     scripts/with_display.sh pvpython ship_deck_pictures.py MPS GMSH OUT
 """
@@ -42,5 +43,5 @@ reader.SetFileName(str(pictures / "deck_view_0.10.png"))
 reader.Update()
 rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
 coloured = (rgb.max(axis=1) - rgb.min(axis=1)) > 60  # greys and white have equal channels
-check(coloured.mean() > 0.02, f"only {coloured.mean():.2%} of deck_view_0.10.png's pixels show the water's colours")
+check(coloured.mean() > 0.01, f"only {coloured.mean():.2%} of deck_view_0.10.png's pixels show the water's colours")
 print(f"ship_deck_pictures: passed ({coloured.mean():.1%} of the deck view's pixels show water)")
