@@ -1,6 +1,6 @@
 #!/bin/sh
-# The ship-deck green-water case in one command: the 3D run (case.json, l0 0.01: about 20 minutes on
-# one core), its 2D centreline section (case_2d.json, half a minute), the hull and deckhouse as STL
+# The ship-deck green-water case in one command: the 3D run (case.json, l0 0.01: 24-25 minutes on
+# one shared core), its 2D centreline section (case_2d.json, half a minute), the hull and deckhouse as STL
 # (gmsh, from ship_deck.geo: the surface the pictures draw), then the pictures and plots
 # (plot_results.py) into OUT/pictures. README.md shows and explains them.
 # Usage: cases/ship_deck_green_water/run.sh [MPS] [OUT]   (defaults: build/bin/mps, out/ship_deck_green_water)
