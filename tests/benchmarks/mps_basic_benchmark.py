@@ -179,7 +179,7 @@ def write_mps_basic_input(folder, threads, end):
 # largest radius); V Verlet pairs a particle; pairs(re) = P (re / re_max)^d, the pairs within a
 # smaller radius (uniform density): an operator at re reads only those (its class of the row,
 # NeighbourSearch::end(i, re)); I CG iterations a step; rows = unknowns a particle (fluid and wall,
-# dummies have none); at_r_star: pressure at the predicted positions (two builds a step).
+# dummies have none); at_r_star: pressure at the predicted positions.
 # ---------------------------------------------------------------------------------------------
 def stored_weights(q):
     """Each build stores, for each distinct radius, the weights of the pairs within it (8 B each)."""
@@ -201,12 +201,14 @@ PHASE_MODEL = {
         # each search: the scan reads each Verlet pair's neighbour position, writes its index
         lambda q: q.S * q.V * (24 + 4),
         # at r*: start position copied (24 + 24), r* = r + dt u (24 + 48), the lost-particle check (24)
-        lambda q: (q.B - 1) * (48 + 72 + 24),
+        lambda q: (48 + 72 + 24) if q.at_r_star else 0,
     ],
     "explicit_terms": [
-        # viscous Laplacian: the index, weight and neighbour velocity of the pairs within re; reads
-        # velocity, writes the acceleration (24 + 24)
-        lambda q: q.pairs(q.re_lap) * (4 + 8 + 24) + 48,
+        # viscous Laplacian: the index, weight and neighbour velocity of the pairs within re; from the
+        # Verlet list (a step at r* without turbulence model): each Verlet pair's index and neighbour
+        # position, the velocity of those within re; reads velocity, writes the acceleration
+        lambda q: (q.V * (4 + 24) + q.pairs(q.re_lap) * 24 if q.viscous_on_verlet_list
+                   else q.pairs(q.re_lap) * (4 + 8 + 24)) + 48,
         # a = nu a + g (24 + 24), u* = u + dt a (24 + 24 + 24)
         lambda q: 48 + 72,
     ],
@@ -270,7 +272,9 @@ class ModelInputs:
         self.distinct_radii = sorted({self.re_nd, self.re_grad, self.re_lap})
         self.radii_count = len(self.distinct_radii)
         self.dimension = summary["dimension"]
-        self.at_r_star = self.B > 1.5
+        self.at_r_star = summary["models"]["pressure"]["name"] in ("pnd", "pnd_highorder", "eos")
+        # the viscous term then reads the Verlet list, unless a turbulence model needs rows at r^n
+        self.viscous_on_verlet_list = self.at_r_star and summary["models"]["turbulence"]["name"] == "none"
 
     def pairs(self, re):
         return self.P * (re / self.re_max) ** self.dimension
