@@ -37,8 +37,10 @@ add_library(mps_core
   # io/: case reader, presets, limits, checkpoints
   io/binary_record.cpp io/case_reader.cpp io/checkpoint.cpp io/json_fields.cpp io/presets.cpp
   io/run_limits.cpp
-  # probes/: wall-pressure probes
+  # probes/: wall-pressure probes and water-height gauges
+  probes/probe_kinds.cpp
   probes/probes.cpp
+  probes/water_height.cpp
   # stepping/: the time step, the catalogue of models, time-step limits
   stepping/catalogue.cpp stepping/gravity_ramp.cpp stepping/simulation.cpp
   stepping/simulation_state.cpp stepping/simulation_reorder.cpp stepping/time_step_limits.cpp)

@@ -8,6 +8,7 @@
 
 #include "io/json_fields.hpp"
 #include "io/presets.hpp"
+#include "probes/probe_kinds.hpp"
 #include "model/errors.hpp"
 #include "stepping/catalogue.hpp"
 
@@ -304,6 +305,32 @@ std::string read_probe_name(JsonFields& probe, const std::vector<ProbeSpec>& ear
   return name;
 }
 
+// One entry of "probes": its kind (probes/probe_kinds.hpp) decides which fields it may have; a field
+// of another kind is refused by finish() as a key nobody asked for.
+ProbeSpec read_probe(JsonFields& p, const CaseSpec& spec) {
+  ProbeSpec probe;
+  probe.name = read_probe_name(p, spec.probes);
+  probe.kind = find_probe_kind(p.name("kind", "wall_pressure", probe_kind_names()))->kind;
+  probe.position = p.required_vector("position", spec.dimension);
+  if (probe.kind == ProbeKind::wall_pressure) {
+    probe.sensor_radius = p.number("sensor_radius", 0.0, 0.0, kHuge);
+    probe.normal = p.vector("normal", spec.dimension, Vec3::Zero());
+    if (probe.sensor_radius > 0.0 && !(probe.normal.norm() > 0.0)) {
+      p.fail("normal", "missing or zero (a probe with a sensor_radius needs the wall's normal)");
+    }
+  } else {
+    for (const char* key : {"sensor_radius", "normal"}) {
+      if (p.has(key)) p.fail(key, "is a wall_pressure probe's field; a water_height probe takes name, kind and position");
+    }
+    // A gauge reads against gravity (water_height.hpp): it needs one.
+    if (!(spec.physics.gravity.norm() > 0.0)) p.fail("kind", "water_height needs a nonzero physics.gravity (its vertical)");
+    probe.up = -spec.physics.gravity.normalized();
+    probe.spacing = spec.l0;
+  }
+  p.finish();
+  return probe;
+}
+
 // Step and frame counts must fit the counters (and a frame list in memory): a dt of 1e-300 is
 // a mistake in the case, not hours of computing.
 void check_time_counts(const JsonFields& time, const TimeSpec& t) {
@@ -397,18 +424,7 @@ CaseSpec parse_case(const nlohmann::json& document, const std::string& source) {
   read_geometry(root.object("geometry"), spec, source);
   read_solver(root.object("solver"), spec.solver);
 
-  for (auto& p : root.objects("probes")) {
-    ProbeSpec probe;
-    probe.name = read_probe_name(p, spec.probes);
-    probe.position = p.required_vector("position", spec.dimension);
-    probe.sensor_radius = p.number("sensor_radius", 0.0, 0.0, kHuge);
-    probe.normal = p.vector("normal", spec.dimension, Vec3::Zero());
-    if (probe.sensor_radius > 0.0 && !(probe.normal.norm() > 0.0)) {
-      p.fail("normal", "missing or zero (a probe with a sensor_radius needs the wall's normal)");
-    }
-    p.finish();
-    spec.probes.push_back(probe);
-  }
+  for (auto& p : root.objects("probes")) spec.probes.push_back(read_probe(p, spec));
   read_run_control(root, spec);
   root.finish();
   return spec;

@@ -61,14 +61,22 @@ struct MeshFluidSpec {
   Vec3 velocity = Vec3::Zero();
 };
 
-// A probe reads the pressure of the wall particle nearest its point; with a
-// sensor radius > 0 it also reports what a sensor face of that radius, lying in
-// the wall with the given normal, sees (probes.hpp).
+// What a probe reads (the one list of kinds with their names: probes/probe_kinds.hpp).
+enum class ProbeKind { wall_pressure, water_height };
+
+// A wall_pressure probe reads the pressure of the wall particle nearest its point; with a sensor
+// radius > 0 it also reports what a sensor face of that radius, lying in the wall with the given
+// normal, sees (probes.hpp). A water_height probe reads the free-surface height above its point
+// (probes/water_height.hpp).
 struct ProbeSpec {
   std::string name;
+  ProbeKind kind = ProbeKind::wall_pressure;
   Vec3 position = Vec3::Zero();
   double sensor_radius = 0.0;
   Vec3 normal = Vec3::Zero();  // the wall's normal at the sensor; needed with a sensor radius
+  // water_height: the unit vector against gravity and the case's l0 (the gauge's column and gap).
+  Vec3 up = Vec3::Zero();
+  double spacing = 0.0;
 };
 
 struct LinearSolverSpec {

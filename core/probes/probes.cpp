@@ -7,6 +7,7 @@
 
 #include "model/cell_order.hpp"
 #include "model/errors.hpp"
+#include "probes/water_height.hpp"
 
 namespace mps {
 
@@ -46,27 +47,35 @@ std::vector<Vec3> face_points(const ProbeSpec& spec, int dimension) {
   return points;
 }
 
+// The wall particles a wall_pressure probe reads: the nearest to its point and, with a sensor
+// radius, the nearest to each sample of its face.
+void find_wall_particles(const ProbeSpec& spec, const Particles& particles, double reach, std::size_t& nearest,
+                         std::vector<std::size_t>& face_samples) {
+  nearest = nearest_wall_particle(particles, spec.position);
+  if (nearest == particles.size()) {
+    throw InputError("probes." + spec.name + ": the case has no wall particle for the probe to read");
+  }
+  const double distance = (particles.position[nearest] - spec.position).norm();
+  if (distance > spec.sensor_radius + reach) {
+    std::ostringstream why;
+    why << "probes." << spec.name << ": the nearest wall particle is " << distance
+        << " m from the probe's position, farther than its sensor radius plus a lattice cell's diagonal (" << spec.sensor_radius + reach
+        << " m): place the probe on a wall";
+    throw InputError(why.str());
+  }
+  if (spec.sensor_radius > 0.0) {
+    for (const Vec3& x : face_points(spec, particles.dimension)) {
+      face_samples.push_back(nearest_wall_particle(particles, x));
+    }
+  }
+}
+
 }  // namespace
 
 ProbeSet::ProbeSet(const std::vector<ProbeSpec>& specs, const Particles& particles, double reach) {
   for (const auto& spec : specs) {
-    Probe probe{spec.name, nearest_wall_particle(particles, spec.position), {}};
-    if (probe.nearest == particles.size()) {
-      throw InputError("probes." + spec.name + ": the case has no wall particle for the probe to read");
-    }
-    const double distance = (particles.position[probe.nearest] - spec.position).norm();
-    if (distance > spec.sensor_radius + reach) {
-      std::ostringstream why;
-      why << "probes." << spec.name << ": the nearest wall particle is " << distance
-          << " m from the probe's position, farther than its sensor radius plus a lattice cell's diagonal (" << spec.sensor_radius + reach
-          << " m): place the probe on a wall";
-      throw InputError(why.str());
-    }
-    if (spec.sensor_radius > 0.0) {
-      for (const Vec3& x : face_points(spec, particles.dimension)) {
-        probe.face_samples.push_back(nearest_wall_particle(particles, x));
-      }
-    }
+    Probe probe{spec, particles.size(), {}};
+    if (spec.kind == ProbeKind::wall_pressure) find_wall_particles(spec, particles, reach, probe.nearest, probe.face_samples);
     probes_.push_back(std::move(probe));
   }
   scene_probes_ = probes_;
@@ -76,6 +85,7 @@ void ProbeSet::follow(const Particles& particles) {
   const std::vector<std::int32_t> place = place_of_id(particles.id);
   const auto now = [&](std::size_t scene_index) { return static_cast<std::size_t>(place.at(scene_index)); };
   for (std::size_t p = 0; p < probes_.size(); ++p) {
+    if (probes_[p].spec.kind != ProbeKind::wall_pressure) continue;
     probes_[p].nearest = now(scene_probes_[p].nearest);
     for (std::size_t s = 0; s < probes_[p].face_samples.size(); ++s) {
       probes_[p].face_samples[s] = now(scene_probes_[p].face_samples[s]);
@@ -86,8 +96,8 @@ void ProbeSet::follow(const Particles& particles) {
 std::vector<std::string> ProbeSet::columns() const {
   std::vector<std::string> names;
   for (const auto& p : probes_) {
-    names.push_back(p.name);
-    if (!p.face_samples.empty()) names.push_back(p.name + "_sensor");
+    names.push_back(p.spec.name);
+    if (!p.face_samples.empty()) names.push_back(p.spec.name + "_sensor");
   }
   return names;
 }
@@ -95,6 +105,10 @@ std::vector<std::string> ProbeSet::columns() const {
 std::vector<double> ProbeSet::read(const Particles& particles) const {
   std::vector<double> values;
   for (const auto& p : probes_) {
+    if (p.spec.kind == ProbeKind::water_height) {
+      values.push_back(water_height(particles, p.spec.position, p.spec.up, p.spec.spacing));
+      continue;
+    }
     values.push_back(particles.pressure[p.nearest]);
     if (p.face_samples.empty()) continue;
     double sum = 0.0;

@@ -66,6 +66,45 @@ TEST(CaseReader, ReadsEveryCatalogueCategoryFromItsKey) {
   }
 }
 
+// probes[].kind (probes/probe_kinds.hpp): a water_height gauge takes its vertical from gravity and
+// the case's l0; a wall_pressure probe's fields on it, or an unknown kind, are refused by name.
+TEST(CaseReader, ReadsAWaterHeightProbeWithGravitysVertical) {
+  auto c = minimal_case();
+  c["physics"]["gravity"] = {9.81, 0.0};
+  c["probes"] = nlohmann::json::parse(R"([{"name": "H", "kind": "water_height", "position": [0.3, 0.0]},
+                                          {"name": "P", "position": [0.3, 0.0]}])");
+  const mps::CaseSpec spec = mps::parse_case(c, "case.json");
+  ASSERT_EQ(spec.probes.size(), 2u);
+  EXPECT_EQ(spec.probes[0].kind, mps::ProbeKind::water_height);
+  EXPECT_EQ(spec.probes[0].up, mps::Vec3(-1.0, 0.0, 0.0));
+  EXPECT_DOUBLE_EQ(spec.probes[0].spacing, 0.05);
+  EXPECT_EQ(spec.probes[1].kind, mps::ProbeKind::wall_pressure);
+}
+
+TEST(CaseReader, RefusesAWallPressureFieldOnAWaterHeightProbe) {
+  auto c = minimal_case();
+  c["probes"] = nlohmann::json::parse(R"([{"name": "H", "kind": "water_height", "position": [0.3, 0.0],
+                                           "sensor_radius": 0.01}])");
+  EXPECT_EQ(error_of(c), "case.json: probes.0.sensor_radius: is a wall_pressure probe's field; a water_height probe "
+                         "takes name, kind and position");
+}
+
+TEST(CaseReader, RefusesAnUnknownProbeKindListingTheKinds) {
+  auto c = minimal_case();
+  c["probes"] = nlohmann::json::parse(R"([{"name": "H", "kind": "wave", "position": [0.3, 0.0]}])");
+  const std::string message = error_of(c);
+  EXPECT_NE(message.find("probes.0.kind: unknown name 'wave' (valid: wall_pressure, water_height)"), std::string::npos)
+      << message;
+}
+
+TEST(CaseReader, RefusesAWaterHeightProbeWithoutGravity) {
+  auto c = minimal_case();
+  c["physics"]["gravity"] = {0.0, 0.0};
+  c["probes"] = nlohmann::json::parse(R"([{"name": "H", "kind": "water_height", "position": [0.3, 0.0]}])");
+  EXPECT_NE(error_of(c).find("probes.0.kind: water_height needs a nonzero physics.gravity"), std::string::npos)
+      << error_of(c);
+}
+
 TEST(CaseReader, RefusesANegativeSpacing) {
   auto c = minimal_case();
   c["l0"] = -0.01;
