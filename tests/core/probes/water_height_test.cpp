@@ -37,8 +37,9 @@ mps::Vec3 axis(int a) { return mps::Vec3::Unit(a); }
 
 class WaterHeight : public ::testing::TestWithParam<int> {};
 
-// The top particle sits at depth - l0/2: the gauge reads the depth, within l0/2 wherever it stands
-// (on a lattice column, between two, at an odd place).
+// The top particle sits at depth - l0/2: the gauge reads the depth wherever it stands (on a lattice
+// column, between two, at an odd place), exactly on the lattice (l0/2 is the most a surface of
+// particles can be off, each particle standing for a cell: the bound of a moving surface).
 TEST_P(WaterHeight, AStillTankReadsItsDepth) {
   const int d = GetParam();
   const int up = d == 3 ? 2 : 1;
@@ -49,7 +50,7 @@ TEST_P(WaterHeight, AStillTankReadsItsDepth) {
     foot[0] = x;
     if (d == 3) foot[1] = 0.5 * (x + 0.1);
     const double h = mps::water_height(p, foot, axis(up), kL0);
-    EXPECT_NEAR(h, depth, 0.5 * kL0) << "gauge at x = " << x;
+    EXPECT_NEAR(h, depth, 1e-12) << "gauge at x = " << x;
   }
 }
 
