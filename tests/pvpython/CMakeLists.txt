@@ -12,6 +12,9 @@ add_test(NAME pv.simulation_matches_mps_run
 add_test(NAME pv.adaptive_time_step_matches_mps_run
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_time_step_matches_mps_run.py
           ${plugin} $<TARGET_FILE:mps> ${small_dam_break} ${MPS_TEST_OUTPUT}/pv_adaptive_time_step_matches_mps_run)
+add_test(NAME pv.water_height_probe_matches_probes_csv
+  COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/water_height_probe_matches_probes_csv.py
+          ${plugin} $<TARGET_FILE:mps> ${small_dam_break} ${MPS_TEST_OUTPUT}/pv_water_height_probe_matches_probes_csv)
 add_test(NAME pv.earlier_time_reproduces_frame
   COMMAND ParaView::pvpython --dr ${CMAKE_CURRENT_SOURCE_DIR}/earlier_time_reproduces_frame.py
           ${plugin} ${small_dam_break})
@@ -30,6 +33,7 @@ add_test(NAME pv.case_script_renders
           ${MPS_TEST_OUTPUT}/pv_case_script_renders)
 # One thread each: the machine is small and the tests compare bit for bit.
 set_tests_properties(pv.simulation_matches_mps_run pv.adaptive_time_step_matches_mps_run pv.earlier_time_reproduces_frame
+  pv.water_height_probe_matches_probes_csv
   pv.bad_input_gives_empty_output pv.model_choices_follow_the_catalogue pv.particle_layers_match_mps_particles
   pv.case_script_renders
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)

@@ -94,10 +94,11 @@
       </IntVectorProperty>
     </SourceProxy>
     <SourceProxy name="MPSWallPressureProbe" class="vtkMPSWallPressureProbe" label="MPS Wall Pressure Probe">
-      <Documentation short_help="Wall pressure at named points, as probes.csv gives it.">
-        One point per probe with `pressure` (the nearest wall particle) and, with a sensor radius,
-        `pressure_sensor` (what a flush sensor face of that radius reads, as probes.csv). Use PlotDataOverTime
-        (OnlyReportSelectionStatistics=0) for the history.
+      <Documentation short_help="Wall pressure or water height at named points, as probes.csv gives it.">
+        One point per probe. Kind wall_pressure (default): `pressure` (the nearest wall particle) and, with a
+        sensor radius, `pressure_sensor` (what a flush sensor face of that radius reads, as probes.csv).
+        Kind water_height: `water_height` [m], the free-surface height above the point (a wave gauge; needs
+        L0). Use PlotDataOverTime (OnlyReportSelectionStatistics=0) for the history.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -109,9 +110,25 @@
                             repeat_command="1" number_of_elements_per_command="1">
         <Documentation>Probes, one per entry, as "name x y z [nx ny nz]": the point and (needed with a sensor radius) the wall's normal there.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="ProbeKindNames" command="GetProbeKindNames" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+      <StringVectorProperty name="Kind" command="SetKind" number_of_elements="1" default_values="wall_pressure">
+        <StringListDomain name="list">
+          <RequiredProperties><Property name="ProbeKindNames" function="ArrayList"/></RequiredProperties>
+        </StringListDomain>
+        <Documentation>What the probes read (the core's list of probe kinds): wall_pressure or water_height.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="SensorRadius" command="SetSensorRadius" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Radius [m] of the sensor face; 0: no pressure_sensor array.</Documentation>
+        <Documentation>wall_pressure: radius [m] of the sensor face; 0: no pressure_sensor array.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="L0" command="SetL0" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>water_height: the case's particle spacing l0 [m] (the gauge's radius and gap); needed.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Up" command="SetUp" number_of_elements="3" default_values="0 0 0">
+        <Documentation>water_height: the gauge's vertical (against gravity); 0 0 0: +y in 2D, +z in 3D.</Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
   </ProxyGroup>

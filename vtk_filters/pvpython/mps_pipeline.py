@@ -45,7 +45,8 @@ def script_arguments(description, default_out):
 
 
 def probe_history(probe):
-    """{probe name: {"time": [...], "pressure": [...], "pressure_sensor": [...]}} over all output times."""
+    """{probe name: {"time": [...], "pressure": [...], "pressure_sensor": [...]}} over all output times
+    (a water_height probe's: {"time", "water_height"})."""
     history = pv.PlotDataOverTime(Input=probe, OnlyReportSelectionStatistics=0)
     history.UpdatePipeline()
     blocks = servermanager.Fetch(history)
@@ -55,7 +56,7 @@ def probe_history(probe):
         table = blocks.GetBlock(b)
         point = int(blocks.GetMetaData(b).Get(blocks.NAME()).split("=")[1])  # blocks are "id=N"
         columns = {}
-        for column in ("Time", "pressure", "pressure_sensor"):
+        for column in ("Time", "pressure", "pressure_sensor", "water_height"):
             array = table.GetColumnByName(column)
             if array is not None:
                 columns[column.lower()] = [array.GetValue(i) for i in range(table.GetNumberOfRows())]
