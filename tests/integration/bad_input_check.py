@@ -65,6 +65,11 @@ cases = {
                          ["probes.0.name", "'time'"]),
     "probe named like a sensor column": (run_case(write_case("probe_sensor.json", probes(BOTTOM, {"name": "bottom_sensor", "position": [0.2, 0.0]}))),
                                          ["probes.1.name", "'bottom_sensor'"]),
+    # probes[].kind: one of the core's kinds; a wall_pressure field on a water_height gauge is refused by name.
+    "probe of an unknown kind": (run_case(write_case("probe_kind.json", probes({"name": "H", "kind": "wave", "position": [0.5, 0.0]}))),
+                                 ["probes.0.kind", "'wave'", "wall_pressure, water_height"]),
+    "water height with a sensor face": (run_case(write_case("gauge_sensor.json", probes({"name": "H", "kind": "water_height", "position": [0.5, 0.0], "sensor_radius": 0.01}))),
+                                        ["probes.0.sensor_radius", "wall_pressure probe's field"]),
     # Fluid beside the tank falls out of the scene: refused, with the box and where.
     "fluid outside every tank": (run_case(write_case("fluid_outside.json", lambda d: d["geometry"]["fluid_boxes"].append({"min": [1.5, 0.0], "max": [1.7, 0.2]}))),
                                  ["geometry.fluid_boxes.1", "outside every tank"]),
