@@ -39,7 +39,7 @@ CASE_L0, CASE_DT = 0.02, 0.0012          # case.json's: dt = 0.2 l0 / sqrt(2 g H
 RHO_G_H = metrics.RHO * metrics.G * metrics.H
 # Issue 28's acceptance at l0 0.02.
 ACCEPT_RMS_SHARE, ACCEPT_ONSET_S, ACCEPT_MEAN = 0.10, 0.02, 0.15
-SNAPSHOT_S = [0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.4]
+SNAPSHOT_S = [0.3, 0.4, 0.5, 0.6, 0.8, 1.0]
 IMPACT_S = 0.44
 BOX = ((0.6635, 0.295, 0.0), (0.8245, 0.698, 0.161))   # case.json's solid box
 

@@ -93,9 +93,8 @@ def run_metrics(series, experiment):
 
 
 def experiment_metrics(experiment, until=None):
-    """The experiment's own P1 readings (over the same windows as a run reaching `until`) and H2/H4 arrivals."""
+    """The experiment's own P1 readings (over the same windows as a run reaching `until`) and H2's arrival."""
     t = experiment["time"]
     keep = t <= (until if until is not None else t[-1])
     return {"P1": pressure_metrics(t[keep], experiment["P1"][keep]),
-            "H2": {"arrival_s": first_time(t, experiment["H2"], ARRIVAL_M)},
-            "H4": {"arrival_s": first_time(t, experiment["H4"], ARRIVAL_M)}}
+            "H2": {"arrival_s": first_time(t, experiment["H2"], ARRIVAL_M)}}

@@ -27,9 +27,12 @@ from run_case import Checks  # noqa: E402
 
 L0, DT, END = 0.04, 0.0024, 1.0     # dt: case.json's 0.2 l0 / sqrt(2 g H) at this l0
 MEAN_S = (0.6, 1.0)                 # P1's mean over the part of the quasi-steady flow a 1.0 s run has
-# The l0 0.02 run (cases/spheric_test2/README.md) and each bound (value, bound):
-#   H2 arrival [s], P1 onset [s], P1 mean over MEAN_S [Pa].
-REFERENCE_002 = {"H2_arrival_s": (None, None), "P1_onset_s": (None, None), "P1_mean_pa": (None, None)}
+# The l0 0.02 run's value and each bound (README.md, "The CTest's bounds"): the 0.04 run's difference from
+# it plus the 0.04 run's round-off scatter (none in the two timings, one sample of 2.4 ms allowed for a
+# reading that a round-off flip moves by a step), rounded up:
+#   H2 arrival: 0.04 run 0.3792 s, 0.02 run 0.3756 s: 0.0036 + 0.0024 -> 0.01 s;
+#   P1 onset:   0.04 run 0.4320 s, 0.02 run 0.4260 s: 0.0060 + 0.0024 -> 0.01 s.
+REFERENCE_002 = {"H2_arrival_s": (0.3756, 0.01), "P1_onset_s": (0.426, 0.01), "P1_mean_pa": (None, None)}
 
 
 def arguments():
