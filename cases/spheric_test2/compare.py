@@ -13,7 +13,7 @@ OUT/l0_<l0>/, or an existing run folder given with --run (then nothing is run). 
 Rendering needs a display: `scripts/with_display.sh pvpython cases/spheric_test2/compare.py ...`.
 
 usage: pvpython compare.py [--mps build/bin/mps] [--out results/spheric_test2] [--l0 0.04,0.02] [--end 2.0]
-                           [--run L0=DIR ...] [--reuse] [--no-render]
+                           [--run L0=DIR ...] [--reuse] [--until T] [--no-render]
 """
 import argparse
 import json
@@ -52,6 +52,8 @@ def arguments():
     p.add_argument("--end", type=float, default=2.0, help="end time [s] of the runs made here")
     p.add_argument("--run", action="append", default=[], metavar="L0=DIR", help="an existing run folder of l0")
     p.add_argument("--reuse", action="store_true", help="read a run folder this script made with the same arguments")
+    p.add_argument("--until", type=float, help="read every run only to this time [s]: runs of different lengths "
+                   "compared over the same windows")
     p.add_argument("--no-render", action="store_true")
     a = p.parse_args()
     try:
@@ -73,7 +75,7 @@ def run_folder(a, l0):
     return out
 
 
-def entry(folder, experiment):
+def entry(folder, experiment, until=None):
     """A run's summary and metrics; a folder without summary.json (a run still going, or killed) is read as far
     as its probes.csv goes, with status saying so."""
     try:
@@ -82,6 +84,9 @@ def entry(folder, experiment):
     except OSError:
         s = {"status": "no summary.json (running or killed)"}
     series = metrics.read_probes(folder)
+    if until is not None:
+        keep = series["time"] <= until + 1e-9
+        series = {k: v[keep] for k, v in series.items()}
     e = {key: s.get(key) for key in ("status", "l0", "dt", "particles", "steps", "wall_time_s",
                                       "particle_steps_per_second", "threads")}
     e.update(folder=folder, simulated_s=float(series["time"][-1]), metrics=metrics.run_metrics(series, experiment))
@@ -109,8 +114,8 @@ def table(results):
              "| P1 mean kPa (/rho g H) | H2 arrival s | H2 RMS m (% range) | H4 RMS m (% range) |",
              "|---|---|---|---|---|---|---|---|---|---|---|",
              f"| experiment | | | | {x['onset_s']:.3f} | {x['peak_pa'] / 1e3:.2f} ({x['peak_s']:.3f}) | "
-             f"{x['peak_smoothed_pa'] / 1e3:.2f} ({x['peak_smoothed_s']:.3f}) | {x['plateau_mean_pa'] / 1e3:.3f} "
-             f"({x['plateau_mean_pa'] / RHO_G_H:.3f}) | {results['experiment']['H2']['arrival_s']:.3f} | | |"]
+             f"{x['peak_smoothed_pa'] / 1e3:.2f} ({x['peak_smoothed_s']:.3f}) | {fmt(x['plateau_mean_pa'] / 1e3, '.3f')} "
+             f"({fmt(x['plateau_mean_pa'] / RHO_G_H, '.3f')}) | {results['experiment']['H2']['arrival_s']:.3f} | | |"]
     for key, r in results["runs"].items():
         m = r["metrics"]
         p, h2, h4 = m["P1"], m["H2"], m["H4"]
@@ -164,7 +169,7 @@ def main():
     runs, series = {}, {}
     for l0 in a.l0:
         key = f"{l0:g}"
-        runs[key], series[key] = entry(run_folder(a, l0), experiment)
+        runs[key], series[key] = entry(run_folder(a, l0), experiment, a.until)
     finest = f"{a.l0[-1]:g}"
     results = {"experiment": metrics.experiment_metrics(experiment, runs[finest]["simulated_s"]), "runs": runs,
                "finest": finest}
