@@ -31,8 +31,11 @@ MEAN_S = (0.6, 1.0)                 # P1's mean over the part of the quasi-stead
 # it plus the 0.04 run's round-off scatter (none in the two timings, one sample of 2.4 ms allowed for a
 # reading that a round-off flip moves by a step), rounded up:
 #   H2 arrival: 0.04 run 0.3792 s, 0.02 run 0.3756 s: 0.0036 + 0.0024 -> 0.01 s;
-#   P1 onset:   0.04 run 0.4320 s, 0.02 run 0.4260 s: 0.0060 + 0.0024 -> 0.01 s.
-REFERENCE_002 = {"H2_arrival_s": (0.3756, 0.01), "P1_onset_s": (0.426, 0.01), "P1_mean_pa": (None, None)}
+#   P1 onset:   0.04 run 0.4320 s, 0.02 run 0.4260 s: 0.0060 + 0.0024 -> 0.01 s;
+#   P1 mean:    0.04 run 3435 Pa, 0.02 run 4196 Pa (dt x (1 + 1e-7): 3441 Pa): 761 + 6 -> 800 Pa. Not
+#               converged (18 % between the two l0; the experiment's 3662 Pa lies between them): a guard
+#               against a gross error of the flow after the impact, not an accuracy bound.
+REFERENCE_002 = {"H2_arrival_s": (0.3756, 0.01), "P1_onset_s": (0.426, 0.01), "P1_mean_pa": (4196.0, 800.0)}
 
 
 def arguments():
