@@ -25,10 +25,10 @@
 // for two slabs), and a sparse factorisation spends about s^3 flops on the dense fronts it leaves
 // (3D: s ~ n^(2/3), so n^2; 2D: s ~ n^(1/2)). Where s^3 > 3e7 the coarse system is factorised whole
 // by SuiteSparse CHOLMOD's supernodal LLT (its own fill-reducing ordering, METIS where AMD fills too
-// much, and dense blocks for the fronts) and solved on the team's first thread, on any team size: on
-// the 3D grid operators it took 0.33 s against 0.67 s for Eigen's simplicial LDLT at 20^3 (s = 400),
-// 2.2 s against 17 s at 30^3 (s = 900), and as much at 16^3 (s = 256, s^3 = 1.7e7). The 2D coarse
-// systems (s of 50-100) keep the domains, where Eigen's factorisation is 2-5 times faster.
+// much, and dense blocks for the fronts) and solved on the team's first thread, on any team size: at
+// a million 3D particles it halved the solve (docs/performance.md, "3D at scale"); near s^3 = 1.7e7
+// the two took as long, and the 2D coarse systems (s of 50-100) keep the domains, where Eigen's
+// factorisation is the faster.
 #pragma once
 #include <memory>
 #include <Eigen/Dense>
